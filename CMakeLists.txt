@@ -1,0 +1,43 @@
+# hocbs: optimal MAPF with CBS and the head-on technique, plus an independent
+# validator, an exact oracle, property tests, fuzzers and Coq proofs.
+# This file only declares options and adds the subdirectories.
+cmake_minimum_required(VERSION 3.25)
+project(hocbs VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Conflict-Based Search with the head-on technique, audited")
+
+option(HOCBS_BUILD_TESTS "Build the Catch2/RapidCheck test suites" ON)
+option(HOCBS_BUILD_FUZZ "Build libFuzzer harnesses (needs clang-14)" OFF)
+option(HOCBS_SANITIZE "Build everything with ASan and UBSan" OFF)
+option(HOCBS_WERROR "Treat compiler warnings as errors" OFF)
+option(HOCBS_BUILD_PROOFS "Check the Coq proofs in proofs/ as a test (needs coqc)" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(HOCBS_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(HOCBS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(CTest)
+
+add_subdirectory(validator)
+add_subdirectory(src)
+if(HOCBS_BUILD_TESTS AND BUILD_TESTING)
+  add_subdirectory(tests)
+  if(HOCBS_BUILD_PROOFS)
+    add_subdirectory(proofs)
+  endif()
+endif()
+add_subdirectory(fuzz)

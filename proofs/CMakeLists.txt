@@ -1,0 +1,1 @@
+# filled in by the proofs work (issue 10)
