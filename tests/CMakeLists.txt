@@ -8,3 +8,19 @@ set(HOCBS_BENCHMARKS_DIR "${PROJECT_SOURCE_DIR}/../shared/benchmarks" CACHE PATH
     "MovingAI maps and scenarios (download from movingai.com/benchmarks/mapf)")
 
 add_subdirectory(validator)
+
+# Solver-side suites: one executable per area, each test a ctest entry.
+function(hocbs_add_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hocbs::hocbs Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
+  target_compile_definitions(${name} PRIVATE
+    HOCBS_BENCHMARKS_DIR="${HOCBS_BENCHMARKS_DIR}"
+    HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+endfunction()
+
+hocbs_add_test_suite(core_tests core/grid_test.cpp core/plan_test.cpp)
+hocbs_add_test_suite(io_tests io/movingai_test.cpp io/malformed_test.cpp io/benchmarks_test.cpp)
+
+# The command line: exit codes and messages.
+add_subdirectory(cli)

@@ -1,0 +1,42 @@
+# The solver library (hocbs::hocbs) and the `hocbs` command-line program.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(hocbs_lib STATIC
+  core/grid.cpp
+  core/instance.cpp
+  core/distance_table.cpp
+  core/plan.cpp
+  io/input_error.cpp
+  io/movingai.cpp
+)
+add_library(hocbs::hocbs ALIAS hocbs_lib)
+set_target_properties(hocbs_lib PROPERTIES OUTPUT_NAME hocbs EXPORT_NAME hocbs)
+target_include_directories(hocbs_lib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hocbs>)
+target_compile_features(hocbs_lib PUBLIC cxx_std_20)
+target_link_libraries(hocbs_lib PUBLIC nlohmann_json::nlohmann_json)
+
+add_executable(hocbs
+  cli/main.cpp
+  cli/info.cpp
+)
+target_link_libraries(hocbs PRIVATE hocbs_lib CLI11::CLI11)
+
+# Installation and the CMake package (find_package(hocbs) -> hocbs::hocbs, hocbs::mapfv).
+install(TARGETS hocbs_lib hocbs EXPORT hocbsTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hocbs
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "cli" EXCLUDE)
+include(CMakePackageConfigHelpers)
+set(HOCBS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hocbs)
+install(EXPORT hocbsTargets NAMESPACE hocbs:: DESTINATION ${HOCBS_CMAKE_DIR})
+configure_package_config_file(hocbsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/hocbsConfig.cmake INSTALL_DESTINATION ${HOCBS_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hocbsConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hocbsConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/hocbsConfigVersion.cmake DESTINATION ${HOCBS_CMAKE_DIR})

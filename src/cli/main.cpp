@@ -1,0 +1,37 @@
+// hocbs: the command-line program. Dispatches to one subcommand and maps outcomes to
+// exit codes (2 for bad input, with a one-line "file:line: message" on stderr).
+#include <iostream>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "io/input_error.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"hocbs: optimal multi-agent path finding with CBS and the head-on technique"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "hocbs 0.1.0");
+    std::vector<std::pair<CLI::App*, hocbs::cli::Action>> actions;
+    auto remember = [&](hocbs::cli::Action action) {
+        actions.emplace_back(app.get_subcommands({}).back(), std::move(action));
+    };
+    remember(hocbs::cli::add_info(app));
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : hocbs::cli::kExitBadInput;
+    }
+    try {
+        for (auto& [sub, action] : actions) {
+            if (sub->parsed()) return action();
+        }
+    } catch (const hocbs::InputError& e) {
+        std::cerr << "hocbs: " << e.what() << '\n';
+        return hocbs::cli::kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "hocbs: out of memory\n";
+        return hocbs::cli::kExitLimit;
+    }
+    return hocbs::cli::kExitBadInput;
+}

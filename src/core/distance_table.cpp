@@ -1,0 +1,49 @@
+// BFS distance tables (the "true-distance heuristic" of CBS papers).
+#include "core/distance_table.hpp"
+
+namespace hocbs {
+
+std::vector<int> bfs_distances(const Grid& grid, Cell source) {
+    std::vector<int> dist(grid.num_cells(), DistanceTable::kUnreachable);
+    if (!grid.is_free(source)) return dist;
+    std::vector<Cell> queue;
+    queue.reserve(grid.num_free());
+    queue.push_back(source);
+    dist[source] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const Cell c = queue[head];
+        for (Cell n : grid.neighbours(c)) {
+            if (dist[n] == DistanceTable::kUnreachable) {
+                dist[n] = dist[c] + 1;
+                queue.push_back(n);
+            }
+        }
+    }
+    return dist;
+}
+
+DistanceTable::DistanceTable(const Instance& instance) {
+    const int k = instance.num_agents();
+    dist_.reserve(k);
+    start_dist_.reserve(k);
+    for (int a = 0; a < k; ++a) {
+        dist_.push_back(bfs_distances(instance.grid, instance.goals[a]));
+        const Cell s = instance.starts[a];
+        start_dist_.push_back(instance.grid.is_free(s) ? dist_.back()[s] : kUnreachable);
+    }
+}
+
+int DistanceTable::first_unreachable_agent() const {
+    for (std::size_t a = 0; a < start_dist_.size(); ++a) {
+        if (start_dist_[a] >= kUnreachable) return static_cast<int>(a);
+    }
+    return -1;
+}
+
+long long DistanceTable::sum_of_distances() const {
+    long long sum = 0;
+    for (int d : start_dist_) sum += d;
+    return sum;
+}
+
+}  // namespace hocbs

@@ -1,0 +1,39 @@
+// Single-agent true distances: one BFS from each agent's goal over the free cells.
+// These are the low-level heuristic and the root lower bound (sum of distances).
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "core/instance.hpp"
+
+namespace hocbs {
+
+class DistanceTable {
+public:
+    static constexpr int kUnreachable = std::numeric_limits<int>::max() / 4;
+
+    DistanceTable() = default;
+    explicit DistanceTable(const Instance& instance);
+
+    // Shortest number of moves from cell c to the goal of agent a (kUnreachable if none).
+    int operator()(int agent, Cell c) const { return dist_[agent][c]; }
+    const std::vector<int>& of(int agent) const { return dist_[agent]; }
+
+    // Distance from each agent's start to its goal.
+    int start_distance(int agent) const { return start_dist_[agent]; }
+    // The first agent whose goal cannot be reached from its start, or -1.
+    int first_unreachable_agent() const;
+    // Sum over agents of the start distances (a lower bound on the optimal SOC);
+    // meaningless when some goal is unreachable.
+    long long sum_of_distances() const;
+
+private:
+    std::vector<std::vector<int>> dist_;
+    std::vector<int> start_dist_;
+};
+
+// BFS distances from one cell to every cell of the grid.
+std::vector<int> bfs_distances(const Grid& grid, Cell source);
+
+}  // namespace hocbs
