@@ -9,6 +9,21 @@ add_library(hocbs_lib STATIC
   core/plan.cpp
   io/input_error.cpp
   io/movingai.cpp
+  io/plan_writers.cpp
+  low_level/constraint.cpp
+  low_level/conflict_avoidance.cpp
+  low_level/space_time_astar.cpp
+  low_level/mdd.cpp
+  cbs/conflict.cpp
+  cbs/classification.cpp
+  cbs/split.cpp
+  cbs/splitting.cpp
+  cbs/solver_config.cpp
+  cbs/search_context.cpp
+  cbs/search.cpp
+  reasoning/head_on.cpp
+  heuristics/vertex_cover.cpp
+  heuristics/heuristic.cpp
 )
 add_library(hocbs::hocbs ALIAS hocbs_lib)
 set_target_properties(hocbs_lib PROPERTIES OUTPUT_NAME hocbs EXPORT_NAME hocbs)
@@ -21,6 +36,7 @@ target_link_libraries(hocbs_lib PUBLIC nlohmann_json::nlohmann_json)
 add_executable(hocbs
   cli/main.cpp
   cli/info.cpp
+  cli/solve.cpp
 )
 target_link_libraries(hocbs PRIVATE hocbs_lib CLI11::CLI11)
 

@@ -12,7 +12,7 @@ add_subdirectory(validator)
 # Solver-side suites: one executable per area, each test a ctest entry.
 function(hocbs_add_test_suite name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hocbs::hocbs Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
+  target_link_libraries(${name} PRIVATE hocbs::hocbs hocbs::mapfv Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
   target_compile_definitions(${name} PRIVATE
     HOCBS_BENCHMARKS_DIR="${HOCBS_BENCHMARKS_DIR}"
     HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -24,3 +24,5 @@ hocbs_add_test_suite(io_tests io/movingai_test.cpp io/malformed_test.cpp io/benc
 
 # The command line: exit codes and messages.
 add_subdirectory(cli)
+hocbs_add_test_suite(cbs_tests cbs/low_level_test.cpp cbs/mdd_test.cpp cbs/cbs_test.cpp)
+target_include_directories(cbs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,1 +1,38 @@
-# filled in by the validator work (issue 3)
+# mapfv: the independent plan validator and exact reference solver (issue 3), and the
+# mapf-validate program. Shares no code with src/ (checked by the test
+# validator.independence, see cmake/check_independence.cmake).
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(mapfv STATIC
+  src/input_error.cpp
+  src/text.cpp
+  src/grid.cpp
+  src/scenario.cpp
+  src/plan.cpp
+  src/plan_json.cpp
+  src/plan_lacam.cpp
+  src/plan_cbsh.cpp
+  src/plan_tracker.cpp
+  src/check.cpp
+  src/report_json.cpp
+  src/oracle.cpp
+)
+add_library(hocbs::mapfv ALIAS mapfv)
+set_target_properties(mapfv PROPERTIES EXPORT_NAME mapfv)
+target_include_directories(mapfv
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_features(mapfv PUBLIC cxx_std_20)
+# nlohmann_json is header-only and used only inside the .cpp files: no link dependency
+# for users of the installed library.
+target_link_libraries(mapfv PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
+add_executable(mapf-validate main.cpp)
+target_link_libraries(mapf-validate PRIVATE mapfv CLI11::CLI11)
+
+install(TARGETS mapfv mapf-validate EXPORT hocbsTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION include)
+install(DIRECTORY include/mapfv DESTINATION include)

@@ -19,5 +19,6 @@ inline constexpr int kExitLimit = 3;      // a time or node limit was reached
 inline constexpr int kExitInfeasible = 4; // proven to have no solution
 
 Action add_info(CLI::App& app);
+Action add_solve(CLI::App& app);
 
 }  // namespace hocbs::cli

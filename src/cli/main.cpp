@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
         actions.emplace_back(app.get_subcommands({}).back(), std::move(action));
     };
     remember(hocbs::cli::add_info(app));
+    remember(hocbs::cli::add_solve(app));
 
     try {
         app.parse(argc, argv);

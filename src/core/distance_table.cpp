@@ -33,6 +33,15 @@ DistanceTable::DistanceTable(const Instance& instance) {
     }
 }
 
+DistanceTable DistanceTable::select(const std::vector<int>& agents) const {
+    DistanceTable out;
+    for (int a : agents) {
+        out.dist_.push_back(dist_[a]);
+        out.start_dist_.push_back(start_dist_[a]);
+    }
+    return out;
+}
+
 int DistanceTable::first_unreachable_agent() const {
     for (std::size_t a = 0; a < start_dist_.size(); ++a) {
         if (start_dist_[a] >= kUnreachable) return static_cast<int>(a);

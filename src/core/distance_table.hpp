@@ -20,6 +20,9 @@ public:
     int operator()(int agent, Cell c) const { return dist_[agent][c]; }
     const std::vector<int>& of(int agent) const { return dist_[agent]; }
 
+    // The rows of the given agents, in that order (for sub-problems).
+    DistanceTable select(const std::vector<int>& agents) const;
+
     // Distance from each agent's start to its goal.
     int start_distance(int agent) const { return start_dist_[agent]; }
     // The first agent whose goal cannot be reached from its start, or -1.

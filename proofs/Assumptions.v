@@ -1,0 +1,53 @@
+(* Assumptions.v: prints the assumptions of the main theorems; the ctest
+   proofs_closed checks that each one is closed under the global context. *)
+
+From HOCBS Require Import Model Splits Theorem1 Counterexamples.
+
+(* General theorem (Model.v) *)
+Print Assumptions no_pair_violates_all_complete.
+Print Assumptions split_loses_no_solution.
+Print Assumptions split_keeps_optimum.
+Print Assumptions search_keeps_optimum.
+
+(* Plain CBS and Lemmas 1-4 (Splits.v) *)
+Print Assumptions cbs_vertex_split_complete.
+Print Assumptions cbs_edge_split_complete.
+Print Assumptions lemma1_semi_head_on_edge_as_printed.
+Print Assumptions lemma1_semi_head_on_edge_general.
+Print Assumptions semi_head_on_edge_split_complete.
+Print Assumptions lemma2_head_on_edge_as_printed.
+Print Assumptions lemma2_head_on_edge_general.
+Print Assumptions head_on_edge_split_complete.
+Print Assumptions lemma3_semi_head_on_vertex_as_printed.
+Print Assumptions lemma3_semi_head_on_vertex_general.
+Print Assumptions semi_head_on_vertex_split_complete.
+Print Assumptions lemma4_head_on_vertex_corrected.
+Print Assumptions lemma4_head_on_vertex_corrected_as_stated.
+Print Assumptions head_on_vertex_split_complete.
+Print Assumptions cbs_vertex_split_excludes.
+Print Assumptions cbs_edge_split_excludes.
+Print Assumptions semi_head_on_edge_split_excludes.
+Print Assumptions head_on_edge_split_excludes.
+Print Assumptions semi_head_on_vertex_split_excludes.
+Print Assumptions head_on_vertex_split_excludes.
+Print Assumptions head_on_vertex_split_as_printed_excludes.
+
+(* Theorem 1 and Section 3.3 (Theorem1.v) *)
+Print Assumptions theorem1_vertex_corrected.
+Print Assumptions theorem1_vertex_no_constraints.
+Print Assumptions acceleration_vertex_bipartite.
+Print Assumptions acceleration_condition3_bipartite.
+Print Assumptions acceleration_substitute_for_condition3.
+Print Assumptions acceleration_edge_bipartite.
+
+(* Counterexamples (Counterexamples.v) *)
+Print Assumptions g1_conflict_is_head_on.
+Print Assumptions lemma4_head_on_vertex_as_printed_false.
+Print Assumptions head_on_vertex_split_as_printed_incomplete.
+Print Assumptions head_on_vertex_without_additional_loses_solution.
+Print Assumptions head_on_vertex_without_additional_incomplete.
+Print Assumptions semi_head_on_vertex_without_additional_loses_solution.
+Print Assumptions theorem1_as_printed_false.
+Print Assumptions gT_child_cost_rises_by_two.
+Print Assumptions theorem1_child_has_no_predicted_conflict.
+Print Assumptions acceleration_needs_bipartite.

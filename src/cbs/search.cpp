@@ -1,0 +1,278 @@
+// The CBS high level: best-first search over the constraint tree with a total,
+// explicit order (f, then h, then fewer conflicts, then node id), lazy conflict
+// classification, incremental conflict detection, and wall-clock, node and memory
+// limits that end the search with the best lower bound instead of failing.
+#include "cbs/search.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cassert>
+#include <fstream>
+#include <queue>
+#include <unistd.h>
+
+#include "cbs/search_context.hpp"
+#include "cbs/splitting.hpp"
+#include "heuristics/heuristic.hpp"
+
+namespace hocbs {
+
+const char* to_string(SolveStatus s) {
+    switch (s) {
+        case SolveStatus::kOptimal: return "optimal";
+        case SolveStatus::kTimeout: return "timeout";
+        case SolveStatus::kNodeLimit: return "node_limit";
+        case SolveStatus::kMemoryLimit: return "memory_limit";
+        case SolveStatus::kInfeasible: return "infeasible";
+    }
+    return "?";
+}
+
+namespace {
+
+long long resident_bytes() {
+    std::ifstream statm("/proc/self/statm");
+    long long pages = 0, resident = 0;
+    if (!(statm >> pages >> resident)) return 0;
+    return resident * sysconf(_SC_PAGESIZE);
+}
+
+long long peak_resident_bytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<long long>(usage.ru_maxrss) * 1024;
+}
+
+struct NodeOrder {  // priority_queue: true when a comes after b
+    bool operator()(const CTNode* a, const CTNode* b) const {
+        if (a->f != b->f) return a->f > b->f;
+        if (a->h != b->h) return a->h > b->h;
+        if (a->conflicts.size() != b->conflicts.size()) return a->conflicts.size() > b->conflicts.size();
+        return a->id > b->id;
+    }
+};
+
+std::uint64_t mix(std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ULL;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return x ^ (x >> 31);
+}
+
+class HighLevel {
+public:
+    HighLevel(const Instance& instance, const DistanceTable& distances, const SolverConfig& config,
+              const Limits& limits, Result& result)
+        : ctx_(instance, distances, config, limits, result.stats), result_(result) {}
+
+    void run(const std::vector<Constraint>& root_constraints);
+    long long pair_solves() const { return heuristic_.pair_solves(); }
+
+private:
+    CTNode* make_root(const std::vector<Constraint>& root_constraints);
+    CTNode* make_child(CTNode& parent, const std::vector<Constraint>& constraints,
+                       const std::string& rule);
+    const Conflict& choose_conflict(CTNode& node);
+    void finish(SolveStatus status) {
+        result_.status = status;
+        result_.runtime_s = ctx_.elapsed_s();
+    }
+
+    SearchContext ctx_;
+    HeuristicCalculator heuristic_;
+    Result& result_;
+    std::vector<std::unique_ptr<CTNode>> nodes_;
+};
+
+CTNode* HighLevel::make_root(const std::vector<Constraint>& root_constraints) {
+    auto root = std::make_unique<CTNode>();
+    root->id = 0;
+    root->constraints = root_constraints;
+    const int k = ctx_.num_agents();
+    root->paths.assign(k, nullptr);
+    root->mdds.assign(k, nullptr);
+    std::vector<int> all(k);
+    for (int a = 0; a < k; ++a) {
+        std::optional<Path> path = ctx_.plan(*root, a);
+        if (!path) return nullptr;
+        root->g += path_cost(*path, ctx_.instance().goals[a]);
+        root->paths[a] = std::make_shared<const Path>(std::move(*path));
+        all[a] = a;
+    }
+    ctx_.update_conflicts(*root, {}, all);
+    root->h = heuristic_.compute(ctx_, *root);
+    root->h_computed = true;
+    root->f = root->g + root->h;
+    nodes_.push_back(std::move(root));
+    ++ctx_.stats().ct_generated;
+    return nodes_.back().get();
+}
+
+CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& constraints,
+                              const std::string& rule) {
+    auto child = std::make_unique<CTNode>();
+    child->id = static_cast<int>(nodes_.size());
+    child->depth = parent.depth + 1;
+    child->parent = &parent;
+    child->constraints = constraints;
+    child->paths = parent.paths;
+    child->mdds = parent.mdds;
+    child->g = parent.g;
+    child->rule = rule;
+    const int k = ctx_.num_agents();
+    const Instance& inst = ctx_.instance();
+
+    // Agents whose constraints changed: their MDDs are stale; those whose paths
+    // break a new constraint are replanned.
+    std::vector<char> affected(k, 0);
+    for (const Constraint& c : constraints) {
+        if (c.kind == ConstraintKind::kLengthMax) {
+            for (int a = 0; a < k; ++a) affected[a] = 1;
+        } else {
+            affected[c.agent] = 1;
+        }
+    }
+    std::vector<int> replanned;
+    for (int a = 0; a < k; ++a) {
+        if (!affected[a]) continue;
+        child->mdds[a] = nullptr;
+        ConstraintTable fresh(inst.grid, inst.goals[a]);
+        for (const Constraint& c : constraints) {
+            if (c.agent == a) fresh.add(c);
+            else if (c.kind == ConstraintKind::kLengthMax) fresh.add(Constraint::range(a, c.cell, c.t, kForever));
+        }
+        if (path_satisfies(parent.path(a), fresh)) continue;
+        const int old_cost = path_cost(parent.path(a), inst.goals[a]);
+        std::optional<Path> path = ctx_.plan(*child, a, {}, old_cost);
+        if (!path) return nullptr;
+        child->g += path_cost(*path, inst.goals[a]) - old_cost;
+        child->paths[a] = std::make_shared<const Path>(std::move(*path));
+        replanned.push_back(a);
+    }
+    ctx_.update_conflicts(*child, parent.conflicts, replanned);
+    // Until its own h is computed, the child keeps the parent's f as a lower bound
+    // (its solutions are a subset of the parent's).
+    child->h = static_cast<int>(std::max<long long>(0, parent.f - child->g));
+    child->f = std::max(child->g + child->h, parent.f);
+    nodes_.push_back(std::move(child));
+    ++ctx_.stats().ct_generated;
+    return nodes_.back().get();
+}
+
+const Conflict& HighLevel::choose_conflict(CTNode& node) {
+    ctx_.classify(node);
+    const bool prioritize = ctx_.config().prioritize_conflicts;
+    const std::uint64_t seed = ctx_.limits().seed;
+    auto tie_key = [seed](const Conflict& c) {
+        std::uint64_t h = mix(seed);
+        for (std::uint64_t x : {std::uint64_t(c.a1), std::uint64_t(c.a2), std::uint64_t(c.type),
+                                std::uint64_t(c.u), std::uint64_t(c.v + 1)})
+            h = mix(h ^ x);
+        return h;
+    };
+    auto before = [&](const Conflict& x, const Conflict& y) {
+        if (prioritize && x.cls != y.cls) return x.cls > y.cls;
+        if (x.t != y.t) return x.t < y.t;
+        if (seed != 0) {
+            const auto kx = tie_key(x), ky = tie_key(y);
+            if (kx != ky) return kx < ky;
+        }
+        if (x.a1 != y.a1) return x.a1 < y.a1;
+        if (x.a2 != y.a2) return x.a2 < y.a2;
+        if (x.type != y.type) return x.type < y.type;
+        if (x.u != y.u) return x.u < y.u;
+        return x.v < y.v;
+    };
+    const Conflict* best = &node.conflicts.front();
+    for (const Conflict& c : node.conflicts) {
+        if (before(c, *best)) best = &c;
+    }
+    return *best;
+}
+
+void HighLevel::run(const std::vector<Constraint>& root_constraints) {
+    Stats& stats = ctx_.stats();
+    CTNode* root = make_root(root_constraints);
+    if (!root) {
+        result_.reason = "an agent has no path under the root constraints";
+        finish(SolveStatus::kInfeasible);
+        return;
+    }
+    result_.lower_bound = root->f;
+    std::priority_queue<CTNode*, std::vector<CTNode*>, NodeOrder> open;
+    open.push(root);
+    const Limits& limits = ctx_.limits();
+    while (!open.empty()) {
+        if (ctx_.out_of_time()) return finish(SolveStatus::kTimeout);
+        if (stats.ct_expanded >= limits.node_limit) return finish(SolveStatus::kNodeLimit);
+        if ((stats.ct_expanded & 31) == 0 && resident_bytes() > limits.memory_mb * (1LL << 20))
+            return finish(SolveStatus::kMemoryLimit);
+        CTNode* node = open.top();
+        open.pop();
+        if (!node->h_computed && !node->conflicts.empty()) {
+            // Lazy heuristic (as in CBSH): computed when the node is first chosen; a node
+            // whose f grows goes back to the open list.
+            node->h_computed = true;
+            node->h = std::max(node->h, heuristic_.compute(ctx_, *node));
+            if (node->g + node->h > node->f) {
+                node->f = node->g + node->h;
+                open.push(node);
+                continue;
+            }
+        }
+        result_.lower_bound = std::max(result_.lower_bound, node->f);
+        if (node->conflicts.empty()) {
+            for (const auto& p : node->paths) result_.plan.push_back(*p);
+            result_.soc = node->g;
+            result_.makespan = makespan(result_.plan, ctx_.instance().goals);
+            result_.lower_bound = node->g;
+            return finish(SolveStatus::kOptimal);
+        }
+        ++stats.ct_expanded;
+        const Conflict conflict = choose_conflict(*node);
+        const Split split = make_split(ctx_, *node, conflict);
+        ++stats.split_on[static_cast<int>(conflict.cls)];
+        ++stats.splits[split.rule->name];
+        for (const std::vector<Constraint>& constraints : split.children) {
+            if (CTNode* child = make_child(*node, constraints, split.rule->name)) open.push(child);
+            if (ctx_.out_of_time()) return finish(SolveStatus::kTimeout);
+        }
+        node->release();
+    }
+    result_.reason = "the constraint tree was exhausted";
+    finish(SolveStatus::kInfeasible);
+}
+
+}  // namespace
+
+Result solve_constrained(const Instance& instance, const SolverConfig& config,
+                         const Limits& limits, const std::vector<Constraint>& root_constraints,
+                         const DistanceTable* given_distances) {
+    Result result;
+    result.solver = config.name();
+    if (const std::string problem = instance.structural_problem(); !problem.empty()) {
+        result.status = SolveStatus::kInfeasible;
+        result.reason = problem;
+        return result;
+    }
+    const DistanceTable computed = given_distances ? DistanceTable() : DistanceTable(instance);
+    const DistanceTable& distances = given_distances ? *given_distances : computed;
+    if (const int a = distances.first_unreachable_agent(); a >= 0) {
+        result.status = SolveStatus::kInfeasible;
+        result.reason = "the goal of agent " + std::to_string(a) + " is unreachable from its start";
+        return result;
+    }
+    result.lower_bound = distances.sum_of_distances();
+    HighLevel search(instance, distances, config, limits, result);
+    search.run(root_constraints);
+    result.stats.wdg_pair_solves = search.pair_solves();
+    result.stats.peak_memory_bytes = peak_resident_bytes();
+    return result;
+}
+
+Result solve(const Instance& instance, const SolverConfig& config, const Limits& limits) {
+    return solve_constrained(instance, config, limits, {});
+}
+
+}  // namespace hocbs

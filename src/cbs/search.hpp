@@ -1,0 +1,56 @@
+// The high level of CBS: best-first search of the constraint tree (Sharon et al.
+// 2015), with ICBS conflict prioritisation (Boyarski et al. 2015) and the reasoning
+// and heuristics the configuration switches on. One call, no globals:
+// solve(instance, config, limits) -> Result.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "cbs/solver_config.hpp"
+#include "cbs/stats.hpp"
+#include "core/instance.hpp"
+#include "core/plan.hpp"
+
+namespace hocbs {
+
+enum class SolveStatus : std::uint8_t { kOptimal, kTimeout, kNodeLimit, kMemoryLimit, kInfeasible };
+const char* to_string(SolveStatus s);
+
+struct Limits {
+    double time_s = 60;
+    long long node_limit = std::numeric_limits<long long>::max();  // CT nodes expanded
+    long long memory_mb = 8192;  // approximate memory of the CT
+    std::uint64_t seed = 0;      // 0: deterministic first-found tie-breaking among equal conflicts
+};
+
+struct Result {
+    SolveStatus status = SolveStatus::kTimeout;
+    std::string solver;      // the variant name (with its unsafe tag, if any)
+    Plan plan;               // when optimal
+    long long soc = -1;      // when optimal
+    int makespan = -1;       // when optimal
+    long long lower_bound = 0;  // the best proven lower bound on the optimal SOC
+    double runtime_s = 0;
+    std::string reason;      // for infeasible: why
+    Stats stats;
+};
+
+Result solve(const Instance& instance, const SolverConfig& config, const Limits& limits = {});
+
+}  // namespace hocbs
+
+#include <vector>
+
+#include "core/distance_table.hpp"
+#include "low_level/constraint.hpp"
+
+namespace hocbs {
+// solve() with constraints imposed on the root (used by WDG's two-agent
+// sub-problems and by tests). Infeasible means: no plan satisfies them. `distances`,
+// when given, must be the instance's distance table (saves recomputing it).
+Result solve_constrained(const Instance& instance, const SolverConfig& config,
+                         const Limits& limits, const std::vector<Constraint>& root_constraints,
+                         const DistanceTable* distances = nullptr);
+}  // namespace hocbs

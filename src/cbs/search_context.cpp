@@ -1,0 +1,148 @@
+// Operations on CT nodes shared by the high level and the reasoning modules.
+#include "cbs/search_context.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "cbs/classification.hpp"
+#include "reasoning/head_on.hpp"
+
+namespace hocbs {
+
+SearchContext::SearchContext(const Instance& instance, const DistanceTable& distances,
+                             const SolverConfig& config, const Limits& limits, Stats& stats)
+    : instance_(instance),
+      distances_(distances),
+      config_(config),
+      limits_(limits),
+      stats_(stats),
+      start_(std::chrono::steady_clock::now()) {}
+
+double SearchContext::elapsed_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+bool SearchContext::out_of_time() const { return elapsed_s() > limits_.time_s; }
+
+ConstraintTable SearchContext::table_for(const CTNode& node, int agent,
+                                         const std::vector<Constraint>& extra) const {
+    ConstraintTable table(instance_.grid, instance_.goals[agent]);
+    auto take = [&](const Constraint& c) {
+        if (c.agent == agent) {
+            table.add(c);
+        } else if (c.kind == ConstraintKind::kLengthMax) {
+            // The other agent holds its goal from c.t on: nobody else may be there.
+            table.add(Constraint::range(agent, c.cell, c.t, kForever));
+        }
+    };
+    for (const CTNode* n = &node; n != nullptr; n = n->parent) {
+        for (const Constraint& c : n->constraints) take(c);
+    }
+    for (const Constraint& c : extra) take(c);
+    return table;
+}
+
+std::vector<Constraint> SearchContext::constraints_of(const CTNode& node, int agent) const {
+    std::vector<Constraint> out;
+    for (const CTNode* n = &node; n != nullptr; n = n->parent) {
+        for (const Constraint& c : n->constraints) {
+            if (c.agent == agent) out.push_back(c);
+            else if (c.kind == ConstraintKind::kLengthMax)
+                out.push_back(Constraint::range(agent, c.cell, c.t, kForever));
+        }
+    }
+    return out;
+}
+
+bool SearchContext::has_constraints(const CTNode& node, int agent) const {
+    for (const CTNode* n = &node; n != nullptr; n = n->parent) {
+        for (const Constraint& c : n->constraints) {
+            if (c.agent == agent || c.kind == ConstraintKind::kLengthMax) return true;
+        }
+    }
+    return false;
+}
+
+std::optional<Path> SearchContext::plan(const CTNode& node, int agent,
+                                        const std::vector<Constraint>& extra, int min_cost) {
+    PhaseTimer timer(stats_.time_low_level_s);
+    const ConstraintTable table = table_for(node, agent, extra);
+    ConflictAvoidanceTable avoid;
+    for (int other = 0; other < num_agents(); ++other) {
+        if (other != agent && other < static_cast<int>(node.paths.size()) && node.paths[other])
+            avoid.add_path(*node.paths[other]);
+    }
+    PathRequest request;
+    request.grid = &instance_.grid;
+    request.start = instance_.starts[agent];
+    request.goal = instance_.goals[agent];
+    request.distance_to_goal = &distances_.of(agent);
+    request.constraints = &table;
+    request.avoid = &avoid;
+    request.min_cost = min_cost;
+    LowLevelStats ll;
+    std::optional<Path> path = find_path(request, ll);
+    stats_.ll_expanded += ll.expanded;
+    stats_.ll_generated += ll.generated;
+    stats_.ll_calls += ll.calls;
+    return path;
+}
+
+const Mdd& SearchContext::mdd(CTNode& node, int agent) {
+    if (!node.mdds[agent]) {
+        PhaseTimer timer(stats_.time_mdd_s);
+        const ConstraintTable table = table_for(node, agent);
+        const int cost = path_cost(node.path(agent), instance_.goals[agent]);
+        node.mdds[agent] = std::make_shared<const Mdd>(
+            Mdd::build(instance_.grid, instance_.starts[agent], instance_.goals[agent], cost,
+                       distances_.of(agent), table));
+        ++stats_.mdds_built;
+        assert(!node.mdds[agent]->empty());
+    }
+    return *node.mdds[agent];
+}
+
+void SearchContext::update_conflicts(CTNode& node, const std::vector<Conflict>& parent_conflicts,
+                                     const std::vector<int>& replanned) {
+    PhaseTimer timer(stats_.time_conflicts_s);
+    std::vector<char> changed(num_agents(), 0);
+    for (int a : replanned) changed[a] = 1;
+    node.conflicts.clear();
+    for (const Conflict& c : parent_conflicts) {
+        if (!changed[c.a1] && !changed[c.a2]) {
+            Conflict copy = c;
+            copy.cls = ConflictClass::kUnknown;
+            copy.head_on_for_a1 = copy.head_on_for_a2 = false;
+            node.conflicts.push_back(copy);
+        }
+    }
+    for (int a : replanned) {
+        for (int b = 0; b < num_agents(); ++b) {
+            if (b == a || (changed[b] && b < a)) continue;
+            const int lo = std::min(a, b);
+            const int hi = std::max(a, b);
+            for (const Conflict& c : find_conflicts(lo, node.path(lo), hi, node.path(hi)))
+                node.conflicts.push_back(c);
+        }
+    }
+    node.classified = false;
+}
+
+void SearchContext::classify(CTNode& node) {
+    if (node.classified) return;
+    if (config_.prioritize_conflicts) {
+        for (Conflict& c : node.conflicts) {
+            {
+                PhaseTimer timer(stats_.time_conflicts_s);
+                c.cls = classify_cardinality(c, mdd(node, c.a1), mdd(node, c.a2));
+            }
+            if (config_.head_on) classify_head_on(*this, node, c);
+            ++stats_.classified[static_cast<int>(c.cls)];
+        }
+    } else {
+        for (Conflict& c : node.conflicts) c.cls = ConflictClass::kUnknown;
+    }
+    node.classified = true;
+}
+
+}  // namespace hocbs

@@ -1,0 +1,80 @@
+// What one solve shares between the high level, the classification, the heuristics
+// and the reasoning modules: the instance, distances, configuration, limits and
+// statistics, and the operations on CT nodes (constraint tables, replanning, MDDs,
+// conflict detection and classification). Internal to src/.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "cbs/ct_node.hpp"
+#include "cbs/search.hpp"
+#include "cbs/split.hpp"
+#include "core/distance_table.hpp"
+#include "low_level/space_time_astar.hpp"
+
+namespace hocbs {
+
+class SearchContext {
+public:
+    SearchContext(const Instance& instance, const DistanceTable& distances,
+                  const SolverConfig& config, const Limits& limits, Stats& stats);
+
+    const Instance& instance() const { return instance_; }
+    const Grid& grid() const { return instance_.grid; }
+    const DistanceTable& distances() const { return distances_; }
+    const SolverConfig& config() const { return config_; }
+    const Limits& limits() const { return limits_; }
+    Stats& stats() { return stats_; }
+    int num_agents() const { return instance_.num_agents(); }
+
+    // The constraints on `agent` at `node` (its own, plus the goal cells of other
+    // agents that length constraints reserve), plus `extra`.
+    ConstraintTable table_for(const CTNode& node, int agent,
+                              const std::vector<Constraint>& extra = {}) const;
+    // The constraints on `agent` at `node` as a list (those on the agent itself, and
+    // the goal cells of other agents that length constraints reserve, as ranges).
+    std::vector<Constraint> constraints_of(const CTNode& node, int agent) const;
+    // Does `node` (or an ancestor) constrain `agent` at all?
+    bool has_constraints(const CTNode& node, int agent) const;
+    // An optimal path for `agent` under `node`'s constraints plus `extra`, ties broken
+    // toward fewer conflicts with the other paths of `node`.
+    std::optional<Path> plan(const CTNode& node, int agent, const std::vector<Constraint>& extra = {},
+                             int min_cost = 0);
+    // The MDD of `agent` at its current cost in `node` (built on first use).
+    const Mdd& mdd(CTNode& node, int agent);
+    // Recomputes node.conflicts for the given agents against all others, keeping the
+    // parent's conflicts between untouched agents (incremental detection).
+    void update_conflicts(CTNode& node, const std::vector<Conflict>& parent_conflicts,
+                          const std::vector<int>& replanned);
+    // ICBS classification by MDD singletons (and the head-on classes when on).
+    void classify(CTNode& node);
+    bool out_of_time() const;
+    double elapsed_s() const;
+
+private:
+    const Instance& instance_;
+    const DistanceTable& distances_;
+    const SolverConfig& config_;
+    const Limits& limits_;
+    Stats& stats_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+// Scoped accumulation of wall time into a Stats field.
+class PhaseTimer {
+public:
+    explicit PhaseTimer(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+    ~PhaseTimer() {
+        sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+    PhaseTimer(const PhaseTimer&) = delete;
+    PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+private:
+    double& sink_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace hocbs

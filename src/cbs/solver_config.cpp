@@ -1,0 +1,95 @@
+// The variant table: names <-> configurations.
+#include "cbs/solver_config.hpp"
+
+namespace hocbs {
+
+std::string SolverConfig::name() const {
+    std::string base;
+    switch (heuristic) {
+        case Heuristic::kNone: base = prioritize_conflicts ? "ICBS" : "CBS"; break;
+        case Heuristic::kCG: base = "CG"; break;
+        case Heuristic::kDG: base = "DG"; break;
+        case Heuristic::kWDG: base = "WDG"; break;
+    }
+    std::string suffix;
+    if (head_on) suffix += 'h';
+    if (rectangle) suffix += 'r';
+    if (corridor) suffix += 'c';
+    if (target) suffix += 't';
+    std::string out = suffix.empty() ? base : base + "+" + suffix;
+    if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
+    switch (unsafe) {
+        case UnsafeSplit::kNone: break;
+        case UnsafeSplit::kHeadOnVertexAsPrinted: out += "!unsafe:lemma4-as-printed"; break;
+        case UnsafeSplit::kVertexWithoutAdditionalNodes: out += "!unsafe:no-additional-nodes"; break;
+        case UnsafeSplit::kDroppedConstraint: out += "!unsafe:dropped-constraint"; break;
+    }
+    return out;
+}
+
+std::optional<SolverConfig> config_from_name(std::string_view name) {
+    SolverConfig config;
+    std::vector<std::string_view> tags;
+    while (true) {
+        const auto bang = name.rfind('!');
+        if (bang == std::string_view::npos) break;
+        tags.push_back(name.substr(bang + 1));
+        name = name.substr(0, bang);
+    }
+    const auto plus = name.find('+');
+    const std::string_view base = name.substr(0, plus);
+    if (base == "CBS") {
+    } else if (base == "ICBS") {
+        config.prioritize_conflicts = true;
+    } else if (base == "CG" || base == "DG" || base == "WDG") {
+        config.prioritize_conflicts = true;
+        config.heuristic = base == "CG" ? Heuristic::kCG : base == "DG" ? Heuristic::kDG : Heuristic::kWDG;
+    } else {
+        return std::nullopt;
+    }
+    if (plus != std::string_view::npos) {
+        const std::string_view suffix = name.substr(plus + 1);
+        if (suffix.empty()) return std::nullopt;
+        for (char c : suffix) {
+            bool* flag = c == 'h'   ? &config.head_on
+                         : c == 'r' ? &config.rectangle
+                         : c == 'c' ? &config.corridor
+                         : c == 't' ? &config.target
+                                    : nullptr;
+            if (!flag || *flag) return std::nullopt;
+            *flag = true;
+        }
+        // The reasoning modules need the MDD classification of ICBS.
+        if (!config.prioritize_conflicts) return std::nullopt;
+    }
+    for (std::string_view tag : tags) {
+        if (tag == "full-id" && config.head_on) {
+            config.head_on_identification = HeadOnIdentification::kFull;
+        } else if (tag == "unsafe:lemma4-as-printed" && config.head_on) {
+            config.unsafe = UnsafeSplit::kHeadOnVertexAsPrinted;
+        } else if (tag == "unsafe:no-additional-nodes" && config.head_on) {
+            config.unsafe = UnsafeSplit::kVertexWithoutAdditionalNodes;
+        } else if (tag == "unsafe:dropped-constraint") {
+            config.unsafe = UnsafeSplit::kDroppedConstraint;
+        } else {
+            return std::nullopt;
+        }
+    }
+    if (!implemented(config)) return std::nullopt;
+    return config;
+}
+
+bool implemented(const SolverConfig& config) {
+    return !config.rectangle &&
+           !config.corridor && !config.target;
+}
+
+const std::vector<std::string>& variant_names() {
+    static const std::vector<std::string> names = {"CBS", "ICBS", "ICBS+h", "CG", "CG+h",
+                                                   "DG", "DG+h", "WDG", "WDG+h"};
+    return names;
+}
+
+std::string default_variant() { return variant_names().back(); }
+
+}  // namespace hocbs

@@ -1,0 +1,62 @@
+// Solver configuration as a value, and the one table of named variants. Names follow
+// the paper: a base (CBS, ICBS, CG, DG, WDG) and an optional suffix of enhancements,
+// "+h" head-on (this paper), "+r" rectangle, "+c" corridor, "+t" target reasoning,
+// written in that order (e.g. "WDG+hr", "CG+h", "WDG+hrct").
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hocbs {
+
+enum class Heuristic : std::uint8_t { kNone, kCG, kDG, kWDG };
+
+// Condition (3) of Section 3.1 by replanning, or the Section 3.3 acceleration
+// (agents without constraints skip the replanning on 4-neighbour grids).
+enum class HeadOnIdentification : std::uint8_t { kAccelerated, kFull };
+
+// Reproductions of printed variants that lose solutions: never the default, marked
+// unsafe in every output; the property tests use them to show the checks have teeth.
+enum class UnsafeSplit : std::uint8_t {
+    kNone,
+    kHeadOnVertexAsPrinted,           // Lemma 4's C_3 exactly as printed (v_post)
+    kVertexWithoutAdditionalNodes,    // the paper's last sentence: no N_i2 / N_j2
+    kDroppedConstraint,               // a deliberately broken CBS split (test only)
+};
+
+struct SolverConfig {
+    bool prioritize_conflicts = false;  // ICBS: cardinal > semi-cardinal > non-cardinal
+    Heuristic heuristic = Heuristic::kNone;
+    bool head_on = false;
+    bool rectangle = false;
+    bool corridor = false;
+    bool target = false;
+    HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
+    UnsafeSplit unsafe = UnsafeSplit::kNone;
+    int wdg_pair_node_limit = 1024;  // node limit of WDG's two-agent CBS
+
+    bool is_unsafe() const { return unsafe != UnsafeSplit::kNone; }
+    // The canonical variant name ("ICBS", "WDG+hr", ...), with an "!unsafe:..." tag for
+    // reproductions and "!full-id" when head-on identification is forced to full.
+    std::string name() const;
+    bool operator==(const SolverConfig&) const = default;
+};
+
+// Parses a variant name; nullopt with no side effects if it is not one. Accepts the
+// suffix letters in any order and the tags "!full-id", "!unsafe:lemma4-as-printed",
+// "!unsafe:no-additional-nodes", "!unsafe:dropped-constraint".
+std::optional<SolverConfig> config_from_name(std::string_view name);
+
+// Whether this build implements every part of the configuration.
+bool implemented(const SolverConfig& config);
+
+// The variant table: every safe variant that exists, in a fixed order (the CLI, the
+// benchmarks and the property tests iterate it).
+const std::vector<std::string>& variant_names();
+
+// The strongest variant (the default of `hocbs solve`).
+std::string default_variant();
+
+}  // namespace hocbs

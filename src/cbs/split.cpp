@@ -1,0 +1,124 @@
+// Split rules as data and their instantiation.
+#include "cbs/split.hpp"
+
+#include <cassert>
+
+namespace hocbs {
+
+namespace {
+
+Cell resolve(CellSymbol s, const SplitBinding& b) {
+    switch (s) {
+        case CellSymbol::kU: return b.u;
+        case CellSymbol::kV: return b.v;
+        case CellSymbol::kVPre: return b.v_pre;
+        case CellSymbol::kVPost: return b.v_post;
+    }
+    return kNoCell;
+}
+
+const char* symbol_name(CellSymbol s) {
+    switch (s) {
+        case CellSymbol::kU: return "u";
+        case CellSymbol::kV: return "v";
+        case CellSymbol::kVPre: return "v_pre";
+        case CellSymbol::kVPost: return "v_post";
+    }
+    return "?";
+}
+
+}  // namespace
+
+std::vector<std::vector<Constraint>> instantiate(const SplitRule& rule, const SplitBinding& b) {
+    std::vector<std::vector<Constraint>> children;
+    children.reserve(rule.children.size());
+    for (const auto& child : rule.children) {
+        std::vector<Constraint> constraints;
+        for (const ConstraintPattern& p : child) {
+            const int agent = p.agent == AgentSymbol::kAi ? b.ai : b.aj;
+            const int t = b.t + p.dt;
+            if (p.kind == ConstraintKind::kVertex) {
+                constraints.push_back(Constraint::vertex(agent, resolve(p.at, b), t));
+            } else {
+                assert(p.kind == ConstraintKind::kEdge);
+                constraints.push_back(Constraint::edge(agent, resolve(p.at, b), resolve(p.to, b), t));
+            }
+        }
+        children.push_back(std::move(constraints));
+    }
+    return children;
+}
+
+std::string describe(const SplitRule& rule) {
+    std::string out;
+    for (std::size_t i = 0; i < rule.children.size(); ++i) {
+        out += i ? ", {" : "{";
+        for (std::size_t j = 0; j < rule.children[i].size(); ++j) {
+            const ConstraintPattern& p = rule.children[i][j];
+            const std::string agent = p.agent == AgentSymbol::kAi ? "a_i" : "a_j";
+            const std::string t = p.dt == 0 ? "t" : "t+" + std::to_string(p.dt);
+            if (j) out += ", ";
+            if (p.kind == ConstraintKind::kVertex)
+                out += "vertex(" + agent + ", " + symbol_name(p.at) + ", " + t + ")";
+            else
+                out += "edge(" + agent + ", " + symbol_name(p.at) + " -> " + symbol_name(p.to) +
+                       ", " + t + ")";
+        }
+        out += "}";
+    }
+    return out;
+}
+
+namespace {
+using K = ConstraintKind;
+using A = AgentSymbol;
+using C = CellSymbol;
+}  // namespace
+
+const SplitRule& cbs_vertex_rule() {
+    static const SplitRule rule{
+        "cbs_vertex", RuleConflict::kVertex, "CBS (Sharon et al. 2015)", "cbs_split_vertex_sound",
+        true,
+        {{{K::kVertex, A::kAi, C::kV, C::kV, 0}}, {{K::kVertex, A::kAj, C::kV, C::kV, 0}}}};
+    return rule;
+}
+
+const SplitRule& cbs_edge_rule() {
+    static const SplitRule rule{
+        "cbs_edge", RuleConflict::kEdge, "CBS (Sharon et al. 2015)", "cbs_split_edge_sound", true,
+        {{{K::kEdge, A::kAi, C::kU, C::kV, 0}}, {{K::kEdge, A::kAj, C::kV, C::kU, 0}}}};
+    return rule;
+}
+
+SplitBinding bind(const Conflict& c, const Path& path_ai, const Path& path_aj) {
+    SplitBinding b;
+    b.ai = c.a1;
+    b.aj = c.a2;
+    b.t = c.t;
+    if (c.type == ConflictType::kVertex) {
+        b.v = c.u;
+        b.u = c.u;
+        if (c.t > 0) {
+            b.v_pre = cell_at(path_ai, c.t - 1);
+            b.v_post = cell_at(path_aj, c.t - 1);
+        }
+    } else {
+        b.u = c.u;
+        b.v = c.v;
+    }
+    return b;
+}
+
+Split split_cbs(const Conflict& conflict) {
+    SplitBinding b;
+    b.ai = conflict.a1;
+    b.aj = conflict.a2;
+    b.t = conflict.t;
+    b.u = conflict.u;
+    b.v = conflict.type == ConflictType::kVertex ? conflict.u : conflict.v;
+    const SplitRule& rule =
+        conflict.type == ConflictType::kVertex ? cbs_vertex_rule() : cbs_edge_rule();
+    return {&rule, instantiate(rule, b)};
+}
+
+}  // namespace hocbs

@@ -1,0 +1,27 @@
+// Split dispatch.
+#include "cbs/splitting.hpp"
+
+#include "reasoning/head_on.hpp"
+
+namespace hocbs {
+
+const SplitRule& dropped_constraint_rule() {
+    using K = ConstraintKind;
+    static const SplitRule rule{"unsafe_dropped_constraint", RuleConflict::kVertex,
+                                "a deliberately broken CBS split (tests only)", "", false,
+                                {{{K::kVertex, AgentSymbol::kAi, CellSymbol::kV, CellSymbol::kV, 0}}, {}}};
+    return rule;
+}
+
+Split make_split(SearchContext& ctx, CTNode& node, const Conflict& conflict) {
+    if (ctx.config().head_on) {
+        if (std::optional<Split> split = head_on_split(ctx, node, conflict)) return *split;
+    }
+    if (ctx.config().unsafe == UnsafeSplit::kDroppedConstraint && conflict.type == ConflictType::kVertex) {
+        const SplitRule& rule = dropped_constraint_rule();
+        return {&rule, instantiate(rule, bind(conflict, node.path(conflict.a1), node.path(conflict.a2)))};
+    }
+    return split_cbs(conflict);
+}
+
+}  // namespace hocbs

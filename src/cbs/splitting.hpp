@@ -1,0 +1,17 @@
+// Chooses how to split a CT node on a chosen conflict: the plain CBS split, or the
+// split of a reasoning module that claims the conflict (head-on, rectangle, ...).
+#pragma once
+
+#include "cbs/ct_node.hpp"
+#include "cbs/search_context.hpp"
+#include "cbs/split.hpp"
+
+namespace hocbs {
+
+Split make_split(SearchContext& ctx, CTNode& node, const Conflict& conflict);
+
+// The deliberately broken CBS rule of the `!unsafe:dropped-constraint` reproduction:
+// its second child drops its constraint (so it does not exclude the conflict).
+const SplitRule& dropped_constraint_rule();
+
+}  // namespace hocbs

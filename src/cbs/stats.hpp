@@ -1,0 +1,36 @@
+// What a solve did: node counts, low-level effort, time per phase, and counts per
+// conflict class and per split rule.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+
+#include "cbs/conflict.hpp"
+
+namespace hocbs {
+
+struct Stats {
+    long long ct_expanded = 0;
+    long long ct_generated = 0;
+    long long ll_expanded = 0;   // low-level A* expansions
+    long long ll_generated = 0;
+    long long ll_calls = 0;
+    long long mdds_built = 0;
+    double time_low_level_s = 0;
+    double time_mdd_s = 0;
+    double time_conflicts_s = 0;   // detection and classification
+    double time_heuristic_s = 0;
+    double time_head_on_s = 0;     // head-on identification (condition 3 replans)
+    // Conflicts classified, and conflicts split on, by class.
+    std::array<long long, kNumConflictClasses> classified{};
+    std::array<long long, kNumConflictClasses> split_on{};
+    // Splits by rule name ("cbs_vertex", "head_on_vertex", ...).
+    std::map<std::string, long long> splits;
+    long long head_on_replans = 0;   // condition (3) checks done by replanning
+    long long head_on_skipped = 0;   // condition (3) granted by the Section 3.3 acceleration
+    long long wdg_pair_solves = 0;   // two-agent sub-problems solved for WDG weights
+    long long peak_memory_bytes = 0;
+};
+
+}  // namespace hocbs

@@ -1,0 +1,38 @@
+// The admissible CBSH heuristics of a CT node: CG (Felner et al. 2018, minimum vertex
+// cover of the cardinal conflict graph), DG and WDG (Li et al. 2019, "Improved
+// heuristics for multi-agent path finding with conflict-based search": the pairwise
+// dependency graph from merged MDDs, and its weighted version whose edge weights
+// come from solving the two-agent sub-problem optimally under the node's
+// constraints, memoised).
+#pragma once
+
+#include <string>
+#include <unordered_map>
+
+#include "cbs/ct_node.hpp"
+#include "cbs/search_context.hpp"
+
+namespace hocbs {
+
+// Do the two MDDs admit a pair of conflict-free paths (the merged MDD of Li et al.
+// 2019 reaches its last level)? If not, the agents are dependent: resolving their
+// conflicts raises the sum of their costs by at least one.
+bool mdds_compatible(const Mdd& mdd1, const Mdd& mdd2);
+
+class HeuristicCalculator {
+public:
+    // The node's h-value under ctx.config().heuristic (0 for kNone). Classifies the
+    // node's conflicts first.
+    int compute(SearchContext& ctx, CTNode& node);
+
+    long long pair_solves() const { return pair_solves_; }
+    long long pair_memo_hits() const { return memo_hits_; }
+
+private:
+    int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2);
+    std::unordered_map<std::string, int> memo_;
+    long long pair_solves_ = 0;
+    long long memo_hits_ = 0;
+};
+
+}  // namespace hocbs

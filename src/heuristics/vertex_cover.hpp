@@ -1,0 +1,28 @@
+// Vertex covers for the CBSH heuristics: the minimum vertex cover of the cardinal
+// conflict graph (CG) or the dependency graph (DG), and the minimum edge-weighted
+// vertex cover of the weighted dependency graph (WDG): non-negative integer values x_v
+// with x_u + x_v >= w(u, v) on every edge, of least total.
+#pragma once
+
+#include <vector>
+
+namespace hocbs {
+
+struct WeightedEdge {
+    int u;
+    int v;
+    int weight;  // >= 1
+};
+
+// Size of a minimum vertex cover of an undirected graph on n vertices (exact:
+// branch and bound per connected component).
+int minimum_vertex_cover(int n, const std::vector<std::pair<int, int>>& edges);
+
+// Exact minimum edge-weighted vertex cover for components of at most
+// `exact_component_limit` vertices; a larger component contributes the weight of a
+// greedy maximum-weight matching instead (vertex-disjoint edges each need their own
+// weight, so the value stays a lower bound, i.e. admissible).
+int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
+                                  int exact_component_limit = 12);
+
+}  // namespace hocbs

@@ -1,0 +1,124 @@
+// Constraints a CT node imposes on one agent, and the per-agent table the low level
+// queries. Kinds: vertex and edge (CBS), positive/landmark (the agent must be at a
+// cell at a time), range (a cell forbidden during [t1, t2], corridor reasoning),
+// barrier (a straight segment of cells forbidden at times counted back from its
+// end, rectangle reasoning), and length (target reasoning: the agent's cost is at
+// most / more than t).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "core/grid.hpp"
+#include "core/plan.hpp"
+
+namespace hocbs {
+
+inline constexpr int kForever = std::numeric_limits<int>::max() / 4;
+
+enum class ConstraintKind : std::uint8_t {
+    kVertex,     // agent not at `cell` at time t
+    kEdge,       // agent does not move from `cell` (at t-1) to `cell2` (at t)
+    kPositive,   // agent is at `cell` at time t
+    kRange,      // agent not at `cell` at any time in [t, t2]
+    kBarrier,    // agent not at the cell of the segment cell..cell2 that is d steps
+                 // before cell2 at time t - d (d = 0 .. length of the segment)
+    kLengthMax,  // agent's cost is at most t: it is at its goal at every time >= t
+    kLengthMin,  // agent's cost is more than t: it is not at its goal for good at t
+};
+
+struct Constraint {
+    int agent = -1;
+    ConstraintKind kind = ConstraintKind::kVertex;
+    Cell cell = kNoCell;
+    Cell cell2 = kNoCell;
+    int t = 0;
+    int t2 = 0;
+
+    static Constraint vertex(int a, Cell v, int t) { return {a, ConstraintKind::kVertex, v, kNoCell, t, t}; }
+    static Constraint edge(int a, Cell u, Cell v, int t) { return {a, ConstraintKind::kEdge, u, v, t, t}; }
+    static Constraint positive(int a, Cell v, int t) { return {a, ConstraintKind::kPositive, v, kNoCell, t, t}; }
+    static Constraint range(int a, Cell v, int t1, int t2) { return {a, ConstraintKind::kRange, v, kNoCell, t1, t2}; }
+    static Constraint barrier(int a, Cell from, Cell to, int t_at_to) {
+        return {a, ConstraintKind::kBarrier, from, to, t_at_to, t_at_to};
+    }
+    static Constraint length_max(int a, Cell goal, int t) { return {a, ConstraintKind::kLengthMax, goal, kNoCell, t, t}; }
+    static Constraint length_min(int a, Cell goal, int t) { return {a, ConstraintKind::kLengthMin, goal, kNoCell, t, t}; }
+
+    bool operator==(const Constraint&) const = default;
+};
+
+// "vertex(a3, (4,5), t=7)" and the like, for logs and test messages.
+std::string describe(const Constraint& c, const Grid& grid);
+
+// All constraints on one agent, indexed for O(1) queries by the low level and MDDs.
+class ConstraintTable {
+public:
+    ConstraintTable() = default;
+    ConstraintTable(const Grid& grid, Cell goal);
+
+    void add(const Constraint& c);
+
+    // May the agent be at cell v at time t?
+    bool vertex_allowed(Cell v, int t) const;
+    // May the agent move from u (at t-1) to v (at t)? (Also checks v at t.)
+    bool move_allowed(Cell u, Cell v, int t) const;
+    // May the agent arrive at its goal at time t and stay there forever?
+    bool can_finish_at(int t) const;
+    // The earliest time at which the agent may stay at its goal for good
+    // (kForever if never).
+    int earliest_finish() const;
+    // The last time step mentioned by any constraint (0 if none): after it, the
+    // constraints no longer depend on time.
+    int last_constrained_time() const { return last_time_; }
+    // The cost must be at most this (kForever if unbounded).
+    int latest_finish() const { return length_max_; }
+    // The cost must be at least this (from length constraints; 0 if none). A path whose
+    // agent sits at its goal from before this time on is too short even if it is
+    // still at the goal at a later time.
+    int min_cost() const { return length_min_; }
+    bool empty() const { return count_ == 0; }
+    int size() const { return count_; }
+
+private:
+    static std::uint64_t key(Cell v, int t) {
+        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) << 32) |
+               static_cast<std::uint32_t>(t);
+    }
+    const Grid* grid_ = nullptr;
+    Cell goal_ = kNoCell;
+    int count_ = 0;
+    int last_time_ = 0;
+    int length_min_ = 0;         // cost must be >= this
+    int length_max_ = kForever;  // cost must be <= this
+    int goal_blocked_until_ = -1;  // last time the goal cell itself is forbidden
+    std::unordered_set<std::uint64_t> vertex_;
+    std::unordered_map<Cell, std::vector<std::pair<int, int>>> ranges_;
+    struct EdgeKey {
+        Cell from;
+        Cell to;
+        int t;
+        bool operator==(const EdgeKey&) const = default;
+    };
+    struct EdgeKeyHash {
+        std::size_t operator()(const EdgeKey& e) const {
+            std::uint64_t h = key(e.from, e.t) * 0x9E3779B97F4A7C15ULL;
+            return static_cast<std::size_t>(h ^ (static_cast<std::uint64_t>(e.to) + (h >> 29)));
+        }
+    };
+    std::unordered_set<EdgeKey, EdgeKeyHash> edge_;
+    std::unordered_map<int, Cell> positive_;  // time -> required cell
+    int last_positive_elsewhere_ = -1;  // last time a positive constraint is not at the goal
+};
+
+}  // namespace hocbs
+
+namespace hocbs {
+// Does the path (ending at the agent's goal, where it then stays) satisfy every
+// constraint of the table?
+bool path_satisfies(const Path& path, const ConstraintTable& table);
+}  // namespace hocbs

@@ -1,0 +1,147 @@
+// CBS and ICBS on hand-made instances with known optimal SOC; limits, infeasibility,
+// determinism. Every solved plan goes through the independent validator.
+#include <catch2/catch.hpp>
+
+#include "cbs/search.hpp"
+#include "support/instances.hpp"
+#include "support/validate.hpp"
+
+using namespace hocbs;
+
+namespace {
+
+Result solve_checked(const Instance& inst, const std::string& variant, Limits limits = {}) {
+    const auto config = config_from_name(variant);
+    REQUIRE(config);
+    Result r = solve(inst, *config, limits);
+    if (r.status == SolveStatus::kOptimal) {
+        const mapfv::Report report = test::validate(inst, r);
+        INFO("validator: " << test::first_violation(report));
+        REQUIRE(report.valid());
+        CHECK(r.lower_bound == r.soc);
+    }
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("cbs: bundled instances have their known optimal SOC") {
+    struct Known {
+        const char* name;
+        int k;
+        long long soc;
+    };
+    for (const Known& c : {Known{"corridor-pocket", 2, 15}, Known{"swap-2x3", 2, 6},
+                           Known{"goal-pass", 2, 7}}) {
+        const Instance inst = test::bundled(c.name, c.k);
+        for (const char* v : {"CBS", "ICBS"}) {
+            INFO(c.name << " with " << v);
+            const Result r = solve_checked(inst, v);
+            REQUIRE(r.status == SolveStatus::kOptimal);
+            CHECK(r.soc == c.soc);
+            const mapfv::OracleResult oracle = mapfv::solve_optimal(test::to_mapfv(inst));
+            REQUIRE(oracle.status == mapfv::OracleStatus::optimal);
+            CHECK(oracle.soc == c.soc);
+        }
+    }
+}
+
+TEST_CASE("cbs: CBS and ICBS agree on every bundled instance") {
+    for (auto [name, k] : {std::pair{"corridor-pocket", 2}, {"swap-2x3", 2}, {"goal-pass", 2},
+                           {"warehouse-aisle", 6}}) {
+        const Instance inst = test::bundled(name, k);
+        const Result cbs = solve_checked(inst, "CBS");
+        const Result icbs = solve_checked(inst, "ICBS");
+        INFO(name);
+        REQUIRE(cbs.status == SolveStatus::kOptimal);
+        REQUIRE(icbs.status == SolveStatus::kOptimal);
+        CHECK(cbs.soc == icbs.soc);
+        CHECK(icbs.stats.ct_expanded <= cbs.stats.ct_expanded);
+    }
+}
+
+TEST_CASE("cbs: an agent that sits on its goal and is passed later pays for it") {
+    // goal-pass: agent 0 is next to its goal; agent 1 must cross it, so agent 0 has to
+    // leave its goal for the pocket and come back (cost 3 instead of 1).
+    const Instance inst = test::bundled("goal-pass", 2);
+    for (const char* v : {"CBS", "ICBS"}) {
+        const Result r = solve_checked(inst, v);
+        REQUIRE(r.status == SolveStatus::kOptimal);
+        CHECK(r.soc == 7);
+        CHECK(path_cost(r.plan[0], inst.goals[0]) == 3);
+        CHECK(std::count(r.plan[0].begin(), r.plan[0].end(), inst.goals[0]) == 2);
+    }
+}
+
+TEST_CASE("cbs: limits end the search with a lower bound, never a wrong plan") {
+    const Instance inst = test::bundled("warehouse-aisle", 6);
+    Limits limits;
+    limits.node_limit = 3;
+    const Result r = solve_checked(inst, "CBS", limits);
+    CHECK(r.status == SolveStatus::kNodeLimit);
+    CHECK(r.plan.empty());
+    CHECK(r.lower_bound >= 48);  // the sum of distances
+    CHECK(r.lower_bound <= 62);
+    limits = {};
+    limits.time_s = 0;
+    CHECK(solve_checked(inst, "CBS", limits).status == SolveStatus::kTimeout);
+}
+
+TEST_CASE("cbs: unreachable goals and shared goals are infeasible at once") {
+    const Instance wall = test::make_instance({".@."}, {{{0, 0}, {2, 0}}});
+    Result r = solve_checked(wall, "ICBS");
+    CHECK(r.status == SolveStatus::kInfeasible);
+    CHECK(r.reason == "the goal of agent 0 is unreachable from its start");
+    CHECK(r.stats.ct_expanded == 0);
+    Instance shared = test::make_instance({"...."}, {{{0, 0}, {2, 0}}, {{3, 0}, {2, 0}}});
+    r = solve_checked(shared, "CBS");
+    CHECK(r.status == SolveStatus::kInfeasible);
+    CHECK(r.reason == "agents 0 and 1 share the goal (2,0)");
+}
+
+TEST_CASE("cbs: a swap in a one-cell-wide corridor never yields a plan") {
+    const Instance line = test::make_instance({"...."}, {{{0, 0}, {3, 0}}, {{3, 0}, {0, 0}}});
+    Limits limits;
+    limits.node_limit = 200;
+    const Result r = solve_checked(line, "ICBS", limits);
+    CHECK(r.status == SolveStatus::kNodeLimit);
+    CHECK(r.plan.empty());
+}
+
+TEST_CASE("cbs: same instance, config and seed give the same plan and counts") {
+    const Instance inst = test::bundled("warehouse-aisle", 6);
+    for (std::uint64_t seed : {0, 7}) {
+        Limits limits;
+        limits.seed = seed;
+        const Result a = solve_checked(inst, "ICBS", limits);
+        const Result b = solve_checked(inst, "ICBS", limits);
+        CHECK(a.plan == b.plan);
+        CHECK(a.stats.ct_expanded == b.stats.ct_expanded);
+        CHECK(a.stats.ct_generated == b.stats.ct_generated);
+        CHECK(a.stats.ll_expanded == b.stats.ll_expanded);
+    }
+}
+
+TEST_CASE("cbs: root constraints are honoured (solve_constrained)") {
+    const Instance inst = test::bundled("swap-2x3", 2);
+    // Forbid agent 0 from the top middle cell at t=1: it must take the long way or wait.
+    const auto config = config_from_name("ICBS");
+    const Result r = solve_constrained(inst, *config, {}, {Constraint::vertex(0, inst.grid.cell(1, 0), 1)});
+    REQUIRE(r.status == SolveStatus::kOptimal);
+    CHECK(r.plan[0][1] != inst.grid.cell(1, 0));
+    CHECK(r.soc == 6);  // agent 0 takes the bottom row, agent 1 the top
+    CHECK(path_cost(r.plan[0], inst.goals[0]) == 4);
+}
+
+TEST_CASE("solver config: names round-trip; unknown names are rejected") {
+    for (const std::string& n : variant_names()) {
+        const auto c = config_from_name(n);
+        REQUIRE(c);
+        CHECK(c->name() == n);
+    }
+    CHECK_FALSE(config_from_name("XCBS"));
+    CHECK_FALSE(config_from_name("CBS+"));
+    CHECK_FALSE(config_from_name("ICBS+hh"));
+    CHECK_FALSE(config_from_name("CBS+h"));  // reasoning needs ICBS's classification
+    CHECK(config_from_name("CBS!unsafe:dropped-constraint")->is_unsafe());
+}

@@ -1,0 +1,199 @@
+// The low-level search against breadth-first search of the space-time graph, with
+// random constraints: same optimal cost, and the returned path obeys every constraint.
+#include <catch2/catch.hpp>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include <set>
+#include <tuple>
+
+#include "core/distance_table.hpp"
+#include "low_level/mdd.hpp"
+#include "low_level/space_time_astar.hpp"
+#include "support/instances.hpp"
+
+using namespace hocbs;
+
+namespace {
+
+struct RandomCase {
+    Grid grid;
+    Cell start, goal;
+    std::vector<Constraint> constraints;
+};
+
+void showValue(const RandomCase& c, std::ostream& os) {
+    os << c.grid.width() << "x" << c.grid.height() << " start " << c.start << " goal " << c.goal
+       << " blocked:";
+    for (int i = 0; i < c.grid.num_cells(); ++i)
+        if (!c.grid.is_free(i)) os << ' ' << i;
+    os << " constraints:";
+    for (const Constraint& k : c.constraints)
+        os << " [kind " << int(k.kind) << " cell " << k.cell << " cell2 " << k.cell2 << " t " << k.t
+           << " t2 " << k.t2 << "]";
+}
+
+// Constraint semantics written out directly (not through ConstraintTable).
+bool obeys(const Path& path, int cost, const std::vector<Constraint>& cs, Cell goal) {
+    auto at = [&](int t) { return cell_at(path, t); };
+    for (const Constraint& c : cs) {
+        switch (c.kind) {
+            case ConstraintKind::kVertex:
+                if (at(c.t) == c.cell) return false;
+                break;
+            case ConstraintKind::kEdge:
+                if (c.t >= 1 && at(c.t - 1) == c.cell && at(c.t) == c.cell2) return false;
+                break;
+            case ConstraintKind::kRange:
+                for (int t = c.t; t <= c.t2; ++t)
+                    if (at(t) == c.cell) return false;
+                break;
+            case ConstraintKind::kLengthMin:
+                if (cost <= c.t) return false;
+                break;
+            case ConstraintKind::kLengthMax:
+                if (cost > c.t) return false;
+                break;
+            default: break;
+        }
+    }
+    return at(cost) == goal;
+}
+
+// Fewest steps T such that some wait/move sequence of length T ends at the goal and,
+// staying there, obeys all constraints: BFS over all paths (tiny grids only).
+int brute_force_cost(const RandomCase& rc, int horizon) {
+    std::vector<Path> frontier = {{rc.start}};
+    for (int t = 0; t <= horizon; ++t) {
+        for (const Path& p : frontier) {
+            // Only an arrival fixes the cost: a path that waited at the goal into t
+            // has a smaller cost, tried at an earlier t.
+            const bool arrived = t == 0 || p[t - 1] != rc.goal;
+            if (p.back() == rc.goal && arrived && obeys(p, t, rc.constraints, rc.goal)) return t;
+        }
+        std::vector<Path> next;
+        std::set<std::pair<Cell, bool>> seen;
+        for (const Path& p : frontier) {
+            std::vector<Cell> moves = {p.back()};
+            for (Cell n : rc.grid.neighbours(p.back())) moves.push_back(n);
+            for (Cell m : moves) {
+                Path q = p;
+                q.push_back(m);
+                // Prune prefixes that already break a constraint before time t+1.
+                bool ok = true;
+                for (const Constraint& c : rc.constraints) {
+                    const int tt = t + 1;
+                    if (c.kind == ConstraintKind::kVertex && c.t == tt && m == c.cell) ok = false;
+                    if (c.kind == ConstraintKind::kEdge && c.t == tt && p.back() == c.cell && m == c.cell2) ok = false;
+                    if (c.kind == ConstraintKind::kRange && c.t <= tt && tt <= c.t2 && m == c.cell) ok = false;
+                }
+                if (!ok) continue;
+                // Prefixes are interchangeable for the future when they end at the same
+                // cell (constraints look back one step at most) and agree on whether
+                // they waited at the goal into this step.
+                if (!seen.insert({m, m == rc.goal && p.back() == rc.goal}).second) continue;
+                next.push_back(std::move(q));
+            }
+        }
+        frontier = std::move(next);
+        if (frontier.empty()) return -1;
+    }
+    return -1;
+}
+
+rc::Gen<RandomCase> random_case() {
+    return rc::gen::exec([] {
+        const int w = *rc::gen::inRange(1, 5);
+        const int h = *rc::gen::inRange(1, 5);
+        std::vector<bool> blocked(w * h);
+        for (auto&& b : blocked) b = *rc::gen::inRange(0, 100) < 20;
+        const int s = *rc::gen::inRange(0, w * h);
+        const int g = *rc::gen::inRange(0, w * h);
+        blocked[s] = false;
+        blocked[g] = false;
+        RandomCase rc_case{Grid(w, h, blocked), s, g, {}};
+        const int n = *rc::gen::inRange(0, 9);
+        for (int i = 0; i < n; ++i) {
+            const Cell c = *rc::gen::inRange(0, w * h);
+            const int t = *rc::gen::inRange(0, 9);
+            const int kind = *rc::gen::inRange(0, 10);
+            if (kind < 5) {
+                rc_case.constraints.push_back(Constraint::vertex(0, c, t));
+            } else if (kind < 8) {
+                const auto nb = rc_case.grid.neighbours(c);
+                if (!rc_case.grid.is_free(c) || nb.empty()) continue;
+                const Cell to = kind == 7 ? c : nb[*rc::gen::inRange<std::size_t>(0, nb.size())];
+                rc_case.constraints.push_back(Constraint::edge(0, c, to, std::max(1, t)));
+            } else if (kind == 8) {
+                rc_case.constraints.push_back(Constraint::range(0, c, t, t + *rc::gen::inRange(0, 4)));
+            } else {
+                rc_case.constraints.push_back(Constraint::length_min(0, g, t));
+            }
+        }
+        return rc_case;
+    });
+}
+
+}  // namespace
+
+TEST_CASE("low level: space-time A* matches BFS of the space-time graph") {
+    rc::prop("same optimal cost, constraints obeyed, no path exactly when BFS has none", [] {
+        const RandomCase c = *random_case();
+        const std::vector<int> dist = bfs_distances(c.grid, c.goal);
+        ConstraintTable table(c.grid, c.goal);
+        for (const Constraint& k : c.constraints) table.add(k);
+        PathRequest req{&c.grid, c.start, c.goal, &dist, &table, nullptr, 0};
+        LowLevelStats stats;
+        const std::optional<Path> path = find_path(req, stats);
+        // With constraints up to t=12 on at most 16 cells, any path needs < 12+16+2 steps.
+        const int expected = brute_force_cost(c, 40);
+        if (expected < 0) {
+            RC_ASSERT(!path.has_value());
+        } else {
+            RC_ASSERT(path.has_value());
+            const int cost = static_cast<int>(path->size()) - 1;
+            RC_ASSERT(cost == expected);
+            RC_ASSERT(path_cost(*path, c.goal) == cost);
+            RC_ASSERT(path->front() == c.start);
+            RC_ASSERT(obeys(*path, cost, c.constraints, c.goal));
+            for (std::size_t t = 1; t < path->size(); ++t)
+                RC_ASSERT((*path)[t] == (*path)[t - 1] || c.grid.adjacent((*path)[t - 1], (*path)[t]));
+            RC_ASSERT(path_satisfies(*path, table));
+            // The MDD at that cost exists, holds the path, and has no node off an optimal path.
+            const Mdd mdd = Mdd::build(c.grid, c.start, c.goal, cost, dist, table);
+            RC_ASSERT(!mdd.empty());
+            for (int t = 0; t <= cost; ++t) RC_ASSERT(mdd.contains((*path)[t], t));
+            RC_ASSERT(Mdd::build(c.grid, c.start, c.goal, cost - 1, dist, table).empty() || cost == 0);
+        }
+    });
+}
+
+TEST_CASE("low level: a goal constraint after arrival delays the finish") {
+    const Instance inst = test::make_instance({"...."}, {{{0, 0}, {2, 0}}});
+    const std::vector<int> dist = bfs_distances(inst.grid, inst.goals[0]);
+    ConstraintTable table(inst.grid, inst.goals[0]);
+    table.add(Constraint::vertex(0, inst.goals[0], 5));
+    PathRequest req{&inst.grid, inst.starts[0], inst.goals[0], &dist, &table, nullptr, 0};
+    LowLevelStats stats;
+    const auto path = find_path(req, stats);
+    REQUIRE(path);
+    CHECK(path->size() == 7);  // at the goal for good from t=6
+    CHECK((*path)[5] != inst.goals[0]);
+    CHECK(table.earliest_finish() == 6);
+}
+
+TEST_CASE("low level: no path is reported, not looped on") {
+    const Instance inst = test::make_instance({"..@.."}, {{{0, 0}, {4, 0}}});
+    const std::vector<int> dist = bfs_distances(inst.grid, inst.goals[0]);
+    ConstraintTable table(inst.grid, inst.goals[0]);
+    PathRequest req{&inst.grid, inst.starts[0], inst.goals[0], &dist, &table, nullptr, 0};
+    LowLevelStats stats;
+    CHECK_FALSE(find_path(req, stats));
+    // Reachable goal forbidden forever by a range constraint: also no path.
+    const Instance open = test::make_instance({"...."}, {{{0, 0}, {3, 0}}});
+    const std::vector<int> d2 = bfs_distances(open.grid, open.goals[0]);
+    ConstraintTable t2(open.grid, open.goals[0]);
+    t2.add(Constraint::range(0, open.goals[0], 4, kForever));
+    PathRequest r2{&open.grid, open.starts[0], open.goals[0], &d2, &t2, nullptr, 0};
+    CHECK_FALSE(find_path(r2, stats));
+}

@@ -1,0 +1,60 @@
+# The CLI tests of mapf-validate (run in data/): name, exit code, a literal piece of
+# stdout ("" for none), then ARGS ... and optionally STDERR "<literal piece>".
+set(T -m tiny.map -a tiny.scen)
+validator_cli(json_valid 0 "valid: 3 agents, soc 14, makespan 6 (14 agent-steps, json format)"
+  ARGS ${T} valid.json)
+validator_cli(lacam_valid 0 "valid: 3 agents, soc 14, makespan 6 (18 agent-steps, lacam format)"
+  ARGS ${T} valid-lacam.txt --blocked @T)
+validator_cli(cbsh_valid 0 "valid: 3 agents, soc 14, makespan 6 (14 agent-steps, cbsh format)"
+  ARGS ${T} valid-cbsh.txt --blocked @OTWGS)
+validator_cli(tracker_valid 0 "valid: 3 agents, soc 14, makespan 6 (14 agent-steps, tracker format)"
+  ARGS ${T} valid-tracker.txt)
+validator_cli(format_option 0 "valid: 3 agents" ARGS ${T} --format lacam valid-lacam.txt)
+validator_cli(tracker_other_convention 1
+  "obstacle: agent 2 at (2,1) at t=3 is on a blocked cell 'T'\nnote: under the other up/down convention ('u' is y+1, as in some Tracker code and exports) the plan is valid (soc 14): rerun with --flip-up-down\ninvalid: stopped at the first violation (--all lists all)"
+  ARGS ${T} tracker-flipped.txt)
+validator_cli(tracker_flip 0 "valid: 3 agents, soc 14" ARGS ${T} tracker-flipped.txt --flip-up-down)
+validator_cli(blocked_option 0 "valid: 3 agents, soc 14" ARGS ${T} tracker-flipped.txt --blocked @)
+validator_cli(vertex_first 1
+  "vertex conflict: agents 0 and 1 both at (4,0) at t=4 (agent 0 has finished and waits at its goal since t=4)\ninvalid: stopped at the first violation (--all lists all)"
+  ARGS ${T} vertex.json)
+validator_cli(vertex_all 1
+  "vertex conflict: agents 1 and 2 both at (4,2) at t=6 (agent 2 has finished and waits at its goal since t=6)\ninvalid: 2 violations"
+  ARGS ${T} vertex.json --all)
+validator_cli(json_report 1 "\"kind\":\"vertex\",\"message\":\"vertex conflict: agents 0 and 1"
+  ARGS ${T} vertex.json --json)
+validator_cli(json_report_valid 0 "\"valid\":true" ARGS ${T} valid.json --json)
+validator_cli(claimed_soc_wrong 1 "cost: claimed soc 13 but the plan's soc is 14"
+  ARGS ${T} valid-cbsh.txt --claimed-soc 13)
+validator_cli(claimed_makespan_wrong 1 "cost: claimed makespan 5 but the plan's makespan is 6"
+  ARGS ${T} valid-tracker.txt --claimed-makespan 5)
+validator_cli(claims_right 0 "valid" ARGS ${T} valid.json --claimed-soc 14 --claimed-makespan 6)
+validator_cli(forbid_following 1
+  "following: agent 2 moves into (2,3) as agent 1 leaves it, from t=2 to t=3"
+  ARGS ${T} valid.json --forbid-following)
+validator_cli(k_option 1 "count: the plan has 3 paths but the scenario has 2 agents"
+  ARGS ${T} -k 2 valid.json)
+validator_cli(optimal 0 "valid: 3 agents, soc 14, makespan 6 (14 agent-steps, json format), optimal soc 14"
+  ARGS ${T} valid.json --optimal)
+validator_cli(optimal_suboptimal 1 "cost: the plan's soc is 15 but the optimum is 14 (exact oracle)"
+  ARGS ${T} suboptimal.json --optimal)
+validator_cli(not_optimal_is_valid 0 "valid: 3 agents, soc 15" ARGS ${T} suboptimal.json)
+validator_cli(optimal_too_large 3 "valid: 6 agents, soc 0"
+  ARGS -m big.map -a big.scen big.json --optimal
+  STDERR "mapf-validate: --optimal: the exact oracle refuses this instance: 6 agents on 256 passable cells")
+validator_cli(optimal_limit 3 ""
+  ARGS ${T} valid.json --optimal --oracle-max-expansions 5
+  STDERR "the exact oracle gave up after 5 expanded joint states")
+validator_cli(bad_syntax 2 "" ARGS ${T} bad-syntax.json
+  STDERR "bad-syntax.json:2: JSON syntax error")
+validator_cli(bad_scen_row 2 "" ARGS -m tiny.map -a bad-row.scen valid.json
+  STDERR "bad-row.scen:3: expected 9 fields")
+validator_cli(missing_plan 2 "" ARGS ${T} nope.json STDERR "nope.json: cannot open file")
+validator_cli(missing_map 2 "" ARGS -m nope.map -a tiny.scen valid.json
+  STDERR "nope.map: cannot open file")
+validator_cli(wrong_format 2 "" ARGS ${T} --format cbsh valid.json
+  STDERR "valid.json:1: expected 'Agent <i>: (row,col)->...' at column 1")
+validator_cli(bad_option 2 "" ARGS ${T} valid.json --bogus)
+validator_cli(bad_blocked 2 "" ARGS ${T} valid.json --blocked x)
+validator_cli(no_plan 2 "" ARGS ${T})
+validator_cli(help 0 "Exit codes: 0 valid, 1 invalid plan" ARGS --help)

@@ -1,0 +1,2 @@
+// stand-in for a solver header
+#pragma once

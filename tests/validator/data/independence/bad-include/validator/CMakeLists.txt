@@ -1,0 +1,1 @@
+add_executable(mapf-validate main.cpp)

@@ -1,0 +1,5 @@
+#include <vector>
+
+#include "core/grid.hpp"
+
+int main() { return 0; }

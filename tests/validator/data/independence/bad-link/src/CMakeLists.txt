@@ -1,0 +1,1 @@
+add_library(hocbs_lib STATIC core/grid.cpp)
