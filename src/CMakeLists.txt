@@ -24,6 +24,15 @@ add_library(hocbs_lib STATIC
   reasoning/head_on.cpp
   heuristics/vertex_cover.cpp
   heuristics/heuristic.cpp
+  gen/generators.cpp
+  bench/suite.cpp
+  bench/results.cpp
+  bench/runner.cpp
+  bench/distribute.cpp
+  bench/report.cpp
+  audit/validation.cpp
+  audit/lemma_check.cpp
+  audit/rule_spec.cpp
 )
 add_library(hocbs::hocbs ALIAS hocbs_lib)
 set_target_properties(hocbs_lib PROPERTIES OUTPUT_NAME hocbs EXPORT_NAME hocbs)
@@ -31,12 +40,15 @@ target_include_directories(hocbs_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hocbs>)
 target_compile_features(hocbs_lib PUBLIC cxx_std_20)
-target_link_libraries(hocbs_lib PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(hocbs_lib PUBLIC nlohmann_json::nlohmann_json hocbs::mapfv)
 
 add_executable(hocbs
   cli/main.cpp
   cli/info.cpp
   cli/solve.cpp
+  cli/gen.cpp
+  cli/bench.cpp
+  cli/audit.cpp
 )
 target_link_libraries(hocbs PRIVATE hocbs_lib CLI11::CLI11)
 

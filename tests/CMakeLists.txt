@@ -9,14 +9,19 @@ set(HOCBS_BENCHMARKS_DIR "${PROJECT_SOURCE_DIR}/../shared/benchmarks" CACHE PATH
 
 add_subdirectory(validator)
 
+# RapidCheck cases per property in ctest (sized for the 2-core CI budget); configure
+# with e.g. -DHOCBS_RC_PARAMS="max_success=1000" or run the binary with RC_PARAMS set.
+set(HOCBS_RC_PARAMS "max_success=60" CACHE STRING "RC_PARAMS for the property tests under ctest")
+
 # Solver-side suites: one executable per area, each test a ctest entry.
 function(hocbs_add_test_suite name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hocbs::hocbs hocbs::mapfv Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
+  target_link_libraries(${name} PRIVATE hocbs::hocbs Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
   target_compile_definitions(${name} PRIVATE
     HOCBS_BENCHMARKS_DIR="${HOCBS_BENCHMARKS_DIR}"
     HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600
+    ENVIRONMENT "RC_PARAMS=${HOCBS_RC_PARAMS}")
 endfunction()
 
 hocbs_add_test_suite(core_tests core/grid_test.cpp core/plan_test.cpp)
@@ -24,5 +29,13 @@ hocbs_add_test_suite(io_tests io/movingai_test.cpp io/malformed_test.cpp io/benc
 
 # The command line: exit codes and messages.
 add_subdirectory(cli)
-hocbs_add_test_suite(cbs_tests cbs/low_level_test.cpp cbs/mdd_test.cpp cbs/cbs_test.cpp)
+hocbs_add_test_suite(cbs_tests cbs/low_level_test.cpp cbs/mdd_test.cpp cbs/cbs_test.cpp
+  cbs/heuristics_test.cpp cbs/head_on_test.cpp)
 target_include_directories(cbs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+hocbs_add_test_suite(property_tests properties/split_lemmas_test.cpp properties/optimality_test.cpp
+  properties/theorem1_test.cpp properties/validator_rejects_test.cpp)
+target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+hocbs_add_test_suite(gen_tests gen/generators_test.cpp)
+hocbs_add_test_suite(bench_tests bench/suite_test.cpp bench/results_test.cpp)
+# hocbs bench end to end: the smoke suite, report, resume, the GNU parallel path.
+add_subdirectory(bench)

@@ -1,13 +1,12 @@
 // mapf-validate: checks a MAPF plan against a MovingAI instance; the only place of
 // mapfv that prints or chooses exit codes (0 valid, 1 invalid, 2 unreadable input,
 // 3 --optimal undecided).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "mapfv/mapfv.hpp"
 

@@ -86,21 +86,8 @@ private:
 };
 
 CTNode* HighLevel::make_root(const std::vector<Constraint>& root_constraints) {
-    auto root = std::make_unique<CTNode>();
-    root->id = 0;
-    root->constraints = root_constraints;
-    const int k = ctx_.num_agents();
-    root->paths.assign(k, nullptr);
-    root->mdds.assign(k, nullptr);
-    std::vector<int> all(k);
-    for (int a = 0; a < k; ++a) {
-        std::optional<Path> path = ctx_.plan(*root, a);
-        if (!path) return nullptr;
-        root->g += path_cost(*path, ctx_.instance().goals[a]);
-        root->paths[a] = std::make_shared<const Path>(std::move(*path));
-        all[a] = a;
-    }
-    ctx_.update_conflicts(*root, {}, all);
+    std::unique_ptr<CTNode> root = ctx_.make_root(root_constraints);
+    if (!root) return nullptr;
     root->h = heuristic_.compute(ctx_, *root);
     root->h_computed = true;
     root->f = root->g + root->h;

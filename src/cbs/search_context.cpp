@@ -128,6 +128,24 @@ void SearchContext::update_conflicts(CTNode& node, const std::vector<Conflict>& 
     node.classified = false;
 }
 
+std::unique_ptr<CTNode> SearchContext::make_root(const std::vector<Constraint>& constraints) {
+    auto root = std::make_unique<CTNode>();
+    root->constraints = constraints;
+    const int k = num_agents();
+    root->paths.assign(k, nullptr);
+    root->mdds.assign(k, nullptr);
+    std::vector<int> all(k);
+    for (int a = 0; a < k; ++a) {
+        std::optional<Path> path = plan(*root, a);
+        if (!path) return nullptr;
+        root->g += path_cost(*path, instance_.goals[a]);
+        root->paths[a] = std::make_shared<const Path>(std::move(*path));
+        all[a] = a;
+    }
+    update_conflicts(*root, {}, all);
+    return root;
+}
+
 void SearchContext::classify(CTNode& node) {
     if (node.classified) return;
     if (config_.prioritize_conflicts) {

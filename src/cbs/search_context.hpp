@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -48,6 +49,9 @@ public:
     // parent's conflicts between untouched agents (incremental detection).
     void update_conflicts(CTNode& node, const std::vector<Conflict>& parent_conflicts,
                           const std::vector<int>& replanned);
+    // A root node: every agent planned (in index order, each avoiding the ones before
+    // it) under `constraints`, conflicts detected; null if some agent has no path.
+    std::unique_ptr<CTNode> make_root(const std::vector<Constraint>& constraints);
     // ICBS classification by MDD singletons (and the head-on classes when on).
     void classify(CTNode& node);
     bool out_of_time() const;

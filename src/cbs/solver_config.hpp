@@ -35,7 +35,9 @@ struct SolverConfig {
     bool target = false;
     HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
     UnsafeSplit unsafe = UnsafeSplit::kNone;
-    int wdg_pair_node_limit = 1024;  // node limit of WDG's two-agent CBS
+    // Node limit of WDG's two-agent CBS; past it, the sub-search's lower bound is the
+    // edge weight (still admissible).
+    int wdg_pair_node_limit = 32;
 
     bool is_unsafe() const { return unsafe != UnsafeSplit::kNone; }
     // The canonical variant name ("ICBS", "WDG+hr", ...), with an "!unsafe:..." tag for

@@ -20,5 +20,8 @@ inline constexpr int kExitInfeasible = 4; // proven to have no solution
 
 Action add_info(CLI::App& app);
 Action add_solve(CLI::App& app);
+Action add_gen(CLI::App& app);
+Action add_bench(CLI::App& app);
+Action add_audit(CLI::App& app);
 
 }  // namespace hocbs::cli

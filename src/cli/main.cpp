@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
     };
     remember(hocbs::cli::add_info(app));
     remember(hocbs::cli::add_solve(app));
+    remember(hocbs::cli::add_gen(app));
+    remember(hocbs::cli::add_bench(app));
+    remember(hocbs::cli::add_audit(app));
 
     try {
         app.parse(argc, argv);

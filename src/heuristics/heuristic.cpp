@@ -100,7 +100,9 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     long long cost = r.status == SolveStatus::kOptimal ? r.soc : r.lower_bound;
     if (r.status == SolveStatus::kInfeasible) cost = c1 + c2 + 1;
     cost = std::max<long long>(cost, c1 + c2 + 1);
-    if (r.status == SolveStatus::kOptimal || r.status == SolveStatus::kInfeasible)
+    // A result cut short by the node limit is as deterministic as a complete one and is
+    // kept; one cut short by the clock is not.
+    if (r.status != SolveStatus::kTimeout && r.status != SolveStatus::kMemoryLimit)
         memo_[key] = static_cast<int>(cost);
     return static_cast<int>(cost - c1 - c2);
 }

@@ -51,7 +51,7 @@ foreach(bad include link)
             -P ${MAPFV_ROOT}/validator/cmake/check_independence.cmake)
   # Passes only if the check fails with its own message about the planted violation.
   set_tests_properties(validator.independence.detects_${bad} PROPERTIES
-    PASS_REGULAR_EXPRESSION "validator independence violated:[^\n]*\n[ ]*${planted_${bad}}")
+    PASS_REGULAR_EXPRESSION "validator independence violated:[ \n]*${planted_${bad}}")
 endforeach()
 set_tests_properties(validator.independence validator.independence.detects_include
   validator.independence.detects_link PROPERTIES LABELS validator)

@@ -38,10 +38,14 @@ int main(int argc, char** argv) {
     bool check = false;
     for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--agents" && i + 1 < argc) agents = std::atoi(argv[++i]);
-        else if (a == "--steps" && i + 1 < argc) steps = std::atoi(argv[++i]);
-        else if (a == "--check") check = true;
-        else return usage();
+        if (a == "--agents" && i + 1 < argc)
+            agents = std::atoi(argv[++i]);
+        else if (a == "--steps" && i + 1 < argc)
+            steps = std::atoi(argv[++i]);
+        else if (a == "--check")
+            check = true;
+        else
+            return usage();
     }
     if (agents < 1 || steps < 1) return usage();
     try {
@@ -58,18 +62,22 @@ int main(int argc, char** argv) {
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 seed = seed * 1103515245u + 12345u;
-                const bool swept = x >= margin && x < margin + bw + side && y >= margin &&
-                                   y < margin + bh + side;
+                const bool swept =
+                    x >= margin && x < margin + bw + side && y >= margin && y < margin + bh + side;
                 if (!swept && (seed >> 16) % 10 == 0) in.grid.set_symbol({x, y}, '@');
             }
         // The offset of the block at time t: right, down, left, up, side steps each.
         auto offset = [side](int t) {
             const int phase = t % (4 * side), leg = phase / side, s = phase % side;
             switch (leg) {
-                case 0: return Cell{s, 0};
-                case 1: return Cell{side, s};
-                case 2: return Cell{side - s, side};
-                default: return Cell{0, side - s};
+                case 0:
+                    return Cell{s, 0};
+                case 1:
+                    return Cell{side, s};
+                case 2:
+                    return Cell{side - s, side};
+                default:
+                    return Cell{0, side - s};
             }
         };
         Plan plan;
@@ -100,9 +108,9 @@ int main(int argc, char** argv) {
             for (int rep = 0; rep < 5; ++rep) {
                 const auto t0 = std::chrono::steady_clock::now();
                 r = check_plan(in, plan);
-                best = std::min(best, std::chrono::duration<double>(
-                                          std::chrono::steady_clock::now() - t0)
-                                          .count());
+                best = std::min(
+                    best,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
             }
             if (!r.valid()) {
                 std::cerr << "bench plan is invalid: " << r.violations.front().message << "\n";

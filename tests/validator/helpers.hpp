@@ -3,10 +3,16 @@
 #pragma once
 
 #include <cstdlib>
+#include <ostream>
 #include <string>
 #include <vector>
 
 #include "mapfv/mapfv.hpp"
+
+namespace mapfv {
+// So that Catch prints cells in failed assertions.
+inline std::ostream& operator<<(std::ostream& os, Cell c) { return os << to_string(c); }
+}  // namespace mapfv
 
 namespace vtest {
 

@@ -1,7 +1,6 @@
 // Parsing the shared MovingAI benchmark files (HOCBS_BENCHMARKS_DIR); skipped with a
 // message when they are absent.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 
 #include "helpers.hpp"
@@ -46,7 +45,7 @@ TEST_CASE("every benchmark map parses", "[benchmarks]") {
     CHECK(lak.width() == 194);
 }
 
-TEST_CASE("Berlin_1_256 has no final newline; as CRLF it is the same map", "[benchmarks]") {
+TEST_CASE("Berlin_1_256 has no final newline, and as CRLF it is the same map", "[benchmarks]") {
     if (!have_benchmarks()) return;
     const fs::path berlin = bench() / "movingai/maps/Berlin_1_256.map";
     std::string text = read_text_file(berlin);
@@ -69,7 +68,8 @@ TEST_CASE("benchmark scenarios parse with all their agents", "[benchmarks]") {
         {"movingai/maps/den520d.map", "movingai/scen-random/den520d-random-1.scen"},
         {"movingai/maps/Berlin_1_256.map", "movingai/scen-random/Berlin_1_256-random-1.scen"},
         {"movingai/maps/lak503d.map", "movingai/scen-cbs2018/lak503dmap-100agents-0.scen"},
-        {"warehouse-cbs/10x30-w5/10x30-w5.map", "warehouse-cbs/10x30-w5/10x30-w5map-10agents-0.scen"},
+        {"warehouse-cbs/10x30-w5/10x30-w5.map",
+         "warehouse-cbs/10x30-w5/10x30-w5map-10agents-0.scen"},
     };
     for (const auto& [map, scen] : pairs) {
         INFO(scen);

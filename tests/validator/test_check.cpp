@@ -10,7 +10,9 @@ using vtest::first;
 namespace {
 
 // 3x3 with a blocked centre; agent 0 goes (0,0) -> (2,0), agent 1 (2,2) -> (0,2).
-Instance ring() { return vtest::instance({"...", ".@.", "..."}, {{0, 0}, {2, 2}}, {{2, 0}, {0, 2}}); }
+Instance ring() {
+    return vtest::instance({"...", ".@.", "..."}, {{0, 0}, {2, 2}}, {{2, 0}, {0, 2}});
+}
 
 struct Case {
     std::string name;
@@ -19,8 +21,8 @@ struct Case {
     // The same plan by hand in each format; "" where the format cannot express it
     // (MAPF Tracker strings always start at the start and only make unit moves).
     std::string json, lacam, cbsh, tracker;
-    std::string expected;  // the first violation, or "valid"
-    std::int64_t soc = -1; // for valid plans
+    std::string expected;   // the first violation, or "valid"
+    std::int64_t soc = -1;  // for valid plans
 };
 
 CheckOptions claimed_soc(std::int64_t soc) {
@@ -37,41 +39,69 @@ CheckOptions forbid(bool following, bool rotations) {
 
 const std::vector<Case>& cases() {
     static const std::vector<Case> table = {
-        {"valid", ring(), {},
+        {"valid",
+         ring(),
+         {},
          R"({"status":"optimal","soc":4,"makespan":2,"paths":[[[0,0],[1,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
          "agents=2\nmap_file=ring.map\nsolver=hand\nsolved=1\nsoc=4\nmakespan=2\ncomp_time=1\n"
          "starts=(0,0),(2,2),\ngoals=(2,0),(0,2),\nsolution=\n0:(0,0),(2,2),\n1:(1,0),(1,2),\n"
          "2:(2,0),(0,2),\n",
-         "Agent 0: (0,0)->(0,1)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n", "2r\nll\n", "valid", 4},
-        {"count", ring(), {},
+         "Agent 0: (0,0)->(0,1)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n",
+         "2r\nll\n",
+         "valid",
+         4},
+        {"count",
+         ring(),
+         {},
          R"({"status":"optimal","soc":2,"makespan":2,"paths":[[[0,0],[1,0],[2,0]]]})",
          "agents=1\nsolved=1\nsolution=\n0:(0,0),\n1:(1,0),\n2:(2,0),\n",
-         "Agent 0: (0,0)->(0,1)->(0,2)->\n", "rr\n",
+         "Agent 0: (0,0)->(0,1)->(0,2)->\n",
+         "rr\n",
          "count: the plan has 1 path but the scenario has 2 agents"},
-        {"start", ring(), {}, R"({"status":"optimal","paths":[[[1,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
+        {"start",
+         ring(),
+         {},
+         R"({"status":"optimal","paths":[[[1,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
          "solution=\n0:(1,0),(2,2),\n1:(2,0),(1,2),\n2:(2,0),(0,2),\n",
-         "Agent 0: (0,1)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n", "",
+         "Agent 0: (0,1)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n",
+         "",
          "start: agent 0 starts at (1,0) but its start is (0,0)"},
-        {"goal", ring(), {}, R"({"paths":[[[0,0],[1,0]],[[2,2],[1,2],[0,2]]]})",
+        {"goal",
+         ring(),
+         {},
+         R"({"paths":[[[0,0],[1,0]],[[2,2],[1,2],[0,2]]]})",
          "0:(0,0),(2,2),\n1:(1,0),(1,2),\n2:(1,0),(0,2),\n",
-         "Agent 0: (0,0)->(0,1)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n", "r\nll\n",
+         "Agent 0: (0,0)->(0,1)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n",
+         "r\nll\n",
          "goal: agent 0 ends at (1,0) but its goal is (2,0)"},
-        {"bounds", ring(), {},
+        {"bounds",
+         ring(),
+         {},
          R"({"paths":[[[0,0],[0,-1],[0,0],[1,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
          "0:(0,0),(2,2),\n1:(0,-1),(1,2),\n2:(0,0),(0,2),\n3:(1,0),(0,2),\n4:(2,0),(0,2),\n",
          "Agent 0: (0,0)->(-1,0)->(0,0)->(0,1)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n",
-         "udrr\n2l\n", "bounds: agent 0 at (0,-1) at t=1 is outside the 3x3 map"},
-        {"obstacle", ring(), {},
+         "udrr\n2l\n",
+         "bounds: agent 0 at (0,-1) at t=1 is outside the 3x3 map"},
+        {"obstacle",
+         ring(),
+         {},
          R"({"paths":[[[0,0],[0,1],[1,1],[1,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
          "0:(0,0),(2,2),\n1:(0,1),(1,2),\n2:(1,1),(0,2),\n3:(1,0),(0,2),\n4:(2,0),(0,2),\n",
          "Agent 0: (0,0)->(1,0)->(1,1)->(0,1)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n",
-         "drur\nll\n", "obstacle: agent 0 at (1,1) at t=2 is on a blocked cell '@'"},
-        {"jump", ring(), {}, R"({"paths":[[[0,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
+         "drur\nll\n",
+         "obstacle: agent 0 at (1,1) at t=2 is on a blocked cell '@'"},
+        {"jump",
+         ring(),
+         {},
+         R"({"paths":[[[0,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
          "0:(0,0),(2,2),\n1:(2,0),(1,2),\n2:(2,0),(0,2),\n",
-         "Agent 0: (0,0)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n", "",
+         "Agent 0: (0,0)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n",
+         "",
          "jump: agent 0 moves from (0,0) to (2,0) from t=0 to t=1 (not a wait or a move to a "
          "4-neighbour)"},
-        {"vertex", ring(), {},
+        {"vertex",
+         ring(),
+         {},
          R"({"paths":[[[0,0],[1,0],[2,0]],[[2,2],[2,1],[2,0],[2,1],[2,2],[1,2],[0,2]]]})",
          "0:(0,0),(2,2),\n1:(1,0),(2,1),\n2:(2,0),(2,0),\n3:(2,0),(2,1),\n4:(2,0),(2,2),\n"
          "5:(2,0),(1,2),\n6:(2,0),(0,2),\n",
@@ -81,7 +111,9 @@ const std::vector<Case>& cases() {
          "vertex conflict: agents 0 and 1 both at (2,0) at t=2 (agent 0 has finished and waits "
          "at its goal since t=2)"},
         // A passer-by hits agent 0, which has finished and waits at its goal.
-        {"vertex-passer-by", ring(), {},
+        {"vertex-passer-by",
+         ring(),
+         {},
          R"({"paths":[[[0,0],[1,0],[2,0]],[[2,2],[2,2],[2,1],[2,0],[2,1],[2,2],[1,2],[0,2]]]})",
          "0:(0,0),(2,2),\n1:(1,0),(2,2),\n2:(2,0),(2,1),\n3:(2,0),(2,0),\n4:(2,0),(2,1),\n"
          "5:(2,0),(2,2),\n6:(2,0),(1,2),\n7:(2,0),(0,2),\n",
@@ -90,7 +122,9 @@ const std::vector<Case>& cases() {
          "rr\nw2u2d2l\n",
          "vertex conflict: agents 0 and 1 both at (2,0) at t=3 (agent 0 has finished and waits "
          "at its goal since t=2)"},
-        {"edge", ring(), {},
+        {"edge",
+         ring(),
+         {},
          R"({"paths":[[[0,0],[0,0],[1,0],[2,0]],[[2,2],[2,1],[2,0],[1,0],[0,0],[0,1],[0,2]]]})",
          "0:(0,0),(2,2),\n1:(0,0),(2,1),\n2:(1,0),(2,0),\n3:(2,0),(1,0),\n4:(2,0),(0,0),\n"
          "5:(2,0),(0,1),\n6:(2,0),(0,2),\n",
@@ -98,36 +132,51 @@ const std::vector<Case>& cases() {
          "Agent 1: (2,2)->(1,2)->(0,2)->(0,1)->(0,0)->(1,0)->(2,0)->\n",
          "w2r\n2u2l2d\n",
          "edge conflict: agents 0 and 1 swap cells (1,0) and (2,0) from t=2 to t=3"},
-        {"cost-file", ring(), {},
+        {"cost-file",
+         ring(),
+         {},
          R"({"status":"optimal","soc":5,"makespan":2,"paths":[[[0,0],[1,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
          "agents=2\nsoc=5\nmakespan=2\nsolution=\n0:(0,0),(2,2),\n1:(1,0),(1,2),\n2:(2,0),(0,2),\n",
-         "", "", "cost: the plan file says soc 5 but the plan's soc is 4"},
+         "",
+         "",
+         "cost: the plan file says soc 5 but the plan's soc is 4"},
         {"cost-claimed", ring(), claimed_soc(5),
          R"({"status":"optimal","soc":4,"makespan":2,"paths":[[[0,0],[1,0],[2,0]],[[2,2],[1,2],[0,2]]]})",
          "agents=2\nsoc=4\nmakespan=2\nsolution=\n0:(0,0),(2,2),\n1:(1,0),(1,2),\n2:(2,0),(0,2),\n",
          "Agent 0: (0,0)->(0,1)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n", "2r\n2l\n",
          "cost: claimed soc 5 but the plan's soc is 4"},
         // Trailing waits are free, start == goal costs 0, paths of different lengths.
-        {"valid-waits", vtest::instance({"...", ".@.", "..."}, {{0, 0}, {2, 2}, {0, 1}},
-                                        {{2, 0}, {0, 2}, {0, 1}}),
-         {}, R"({"paths":[[[0,0],[1,0],[2,0],[2,0],[2,0]],[[2,2],[1,2],[0,2]],[[0,1]]]})",
+        {"valid-waits",
+         vtest::instance({"...", ".@.", "..."}, {{0, 0}, {2, 2}, {0, 1}}, {{2, 0}, {0, 2}, {0, 1}}),
+         {},
+         R"({"paths":[[[0,0],[1,0],[2,0],[2,0],[2,0]],[[2,2],[1,2],[0,2]],[[0,1]]]})",
          "0:(0,0),(2,2),(0,1),\n1:(1,0),(1,2),(0,1),\n2:(2,0),(0,2),(0,1),\n3:(2,0),(0,2),(0,1),\n"
          "4:(2,0),(0,2),(0,1),\n",
          "Agent 0: (0,0)->(0,1)->(0,2)->(0,2)->(0,2)->\nAgent 1: (2,2)->(2,1)->(2,0)->\n"
          "Agent 2: (1,0)->\n",
-         "rr2w\nll\n\n", "valid", 4},
+         "rr2w\nll\n\n",
+         "valid",
+         4},
         // Agent 0 sits on its goal, steps aside into the pocket and comes back: its cost is
         // its last arrival (2). Both steps are following (allowed by default).
-        {"valid-leave-goal", vtest::instance({"....", "@.@@"}, {{1, 0}, {0, 0}}, {{1, 0}, {3, 0}}),
-         {}, R"({"paths":[[[1,0],[1,1],[1,0]],[[0,0],[1,0],[2,0],[3,0]]]})",
+        {"valid-leave-goal",
+         vtest::instance({"....", "@.@@"}, {{1, 0}, {0, 0}}, {{1, 0}, {3, 0}}),
+         {},
+         R"({"paths":[[[1,0],[1,1],[1,0]],[[0,0],[1,0],[2,0],[3,0]]]})",
          "0:(1,0),(0,0),\n1:(1,1),(1,0),\n2:(1,0),(2,0),\n3:(1,0),(3,0),\n",
-         "Agent 0: (0,1)->(1,1)->(0,1)->\nAgent 1: (0,0)->(0,1)->(0,2)->(0,3)->\n", "du\n3r\n",
-         "valid", 5},
+         "Agent 0: (0,1)->(1,1)->(0,1)->\nAgent 1: (0,0)->(0,1)->(0,2)->(0,3)->\n",
+         "du\n3r\n",
+         "valid",
+         5},
         {"following-allowed",
-         vtest::instance({"...."}, {{1, 0}, {0, 0}}, {{3, 0}, {2, 0}}), {},
+         vtest::instance({"...."}, {{1, 0}, {0, 0}}, {{3, 0}, {2, 0}}),
+         {},
          R"({"paths":[[[1,0],[2,0],[3,0]],[[0,0],[1,0],[2,0]]]})",
          "0:(1,0),(0,0),\n1:(2,0),(1,0),\n2:(3,0),(2,0),\n",
-         "Agent 0: (0,1)->(0,2)->(0,3)->\nAgent 1: (0,0)->(0,1)->(0,2)->\n", "rr\n2r\n", "valid", 4},
+         "Agent 0: (0,1)->(0,2)->(0,3)->\nAgent 1: (0,0)->(0,1)->(0,2)->\n",
+         "rr\n2r\n",
+         "valid",
+         4},
         {"following", vtest::instance({"...."}, {{1, 0}, {0, 0}}, {{3, 0}, {2, 0}}),
          forbid(true, false), R"({"paths":[[[1,0],[2,0],[3,0]],[[0,0],[1,0],[2,0]]]})",
          "0:(1,0),(0,0),\n1:(2,0),(1,0),\n2:(3,0),(2,0),\n",
@@ -137,15 +186,19 @@ const std::vector<Case>& cases() {
         {"rotation-allowed",
          vtest::instance({"..", ".."}, {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
                          {{1, 0}, {1, 1}, {0, 1}, {0, 0}}),
-         {}, R"({"paths":[[[0,0],[1,0]],[[1,0],[1,1]],[[1,1],[0,1]],[[0,1],[0,0]]]})",
+         {},
+         R"({"paths":[[[0,0],[1,0]],[[1,0],[1,1]],[[1,1],[0,1]],[[0,1],[0,0]]]})",
          "0:(0,0),(1,0),(1,1),(0,1),\n1:(1,0),(1,1),(0,1),(0,0),\n",
          "Agent 0: (0,0)->(0,1)->\nAgent 1: (0,1)->(1,1)->\nAgent 2: (1,1)->(1,0)->\n"
          "Agent 3: (1,0)->(0,0)->\n",
-         "r\nd\nl\nu\n", "valid", 4},
+         "r\nd\nl\nu\n",
+         "valid",
+         4},
         {"rotation",
          vtest::instance({"..", ".."}, {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
                          {{1, 0}, {1, 1}, {0, 1}, {0, 0}}),
-         forbid(false, true), R"({"paths":[[[0,0],[1,0]],[[1,0],[1,1]],[[1,1],[0,1]],[[0,1],[0,0]]]})",
+         forbid(false, true),
+         R"({"paths":[[[0,0],[1,0]],[[1,0],[1,1]],[[1,1],[0,1]],[[0,1],[0,0]]]})",
          "0:(0,0),(1,0),(1,1),(0,1),\n1:(1,0),(1,1),(0,1),(0,0),\n",
          "Agent 0: (0,0)->(0,1)->\nAgent 1: (0,1)->(1,1)->\nAgent 2: (1,1)->(1,0)->\n"
          "Agent 3: (1,0)->(0,0)->\n",
@@ -192,7 +245,8 @@ TEST_CASE("forbidding following reports a rotation as a rotation", "[check]") {
 
 TEST_CASE("a following chain is not a rotation", "[check]") {
     // Three agents in a row all move right: two followings, no cycle.
-    const Instance in = vtest::instance({"....."}, {{2, 0}, {1, 0}, {0, 0}}, {{3, 0}, {2, 0}, {1, 0}});
+    const Instance in =
+        vtest::instance({"....."}, {{2, 0}, {1, 0}, {0, 0}}, {{3, 0}, {2, 0}, {1, 0}});
     const Plan plan = vtest::plan_of({{{2, 0}, {3, 0}}, {{1, 0}, {2, 0}}, {{0, 0}, {1, 0}}});
     CHECK(first(in, plan, forbid(false, true)) == "valid");
     CHECK(vtest::all(in, plan, forbid(true, false)) ==
@@ -204,10 +258,9 @@ TEST_CASE("a following chain is not a rotation", "[check]") {
 TEST_CASE("a 3-cycle next to a chain: one rotation, one following", "[check]") {
     // Six agents rotate around a 3x2 block (cycles on a grid have even length); a
     // seventh moves into a free cell.
-    const Instance in = vtest::instance(
-        {"...", "...", "..."},
-        {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {0, 2}},
-        {{1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {0, 0}, {1, 2}});
+    const Instance in = vtest::instance({"...", "...", "..."},
+                                        {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {0, 2}},
+                                        {{1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {0, 0}, {1, 2}});
     const Plan plan = vtest::plan_of({{{0, 0}, {1, 0}},
                                       {{1, 0}, {2, 0}},
                                       {{2, 0}, {2, 1}},
@@ -224,7 +277,7 @@ TEST_CASE("a 3-cycle next to a chain: one rotation, one following", "[check]") {
     CHECK(vtest::all(in, plan, forbid(true, true)).size() == 1);
 }
 
-TEST_CASE("--all lists violations in the documented order", "[check]") {
+TEST_CASE("all violations, in the documented order", "[check]") {
     const Instance in = ring();
     // Agent 0 jumps into the obstacle at t=1 and ends off its goal; agent 1 starts wrong.
     const Plan plan = vtest::plan_of({{{0, 0}, {1, 1}, {1, 0}}, {{2, 1}, {2, 2}, {1, 2}, {0, 2}}});
@@ -242,20 +295,23 @@ TEST_CASE("--all lists violations in the documented order", "[check]") {
 }
 
 TEST_CASE("three agents in one cell and an empty path", "[check]") {
-    const Instance in =
-        vtest::instance({"...", "...", "..."}, {{0, 1}, {1, 0}, {2, 1}, {2, 2}}, {{0, 0}, {1, 2}, {2, 0}, {0, 2}});
-    const Plan plan =
-        vtest::plan_of({{{0, 1}, {1, 1}, {0, 1}, {0, 0}}, {{1, 0}, {1, 1}, {1, 2}}, {{2, 1}, {1, 1}, {2, 1}, {2, 0}}, {}});
+    const Instance in = vtest::instance({"...", "...", "..."}, {{0, 1}, {1, 0}, {2, 1}, {2, 2}},
+                                        {{0, 0}, {1, 2}, {2, 0}, {0, 2}});
+    const Plan plan = vtest::plan_of({{{0, 1}, {1, 1}, {0, 1}, {0, 0}},
+                                      {{1, 0}, {1, 1}, {1, 2}},
+                                      {{2, 1}, {1, 1}, {2, 1}, {2, 0}},
+                                      {}});
     CHECK(vtest::all(in, plan) ==
           std::vector<std::string>{"start: agent 3 has an empty path",
                                    "vertex conflict: agents 0 and 1 both at (1,1) at t=1",
                                    "vertex conflict: agents 0 and 2 both at (1,1) at t=1"});
 }
 
-TEST_CASE("an agent that finished early still blocks its cell; agents after their path", "[check]") {
+TEST_CASE("an agent that finished early still blocks its cell", "[check]") {
     // Agent 0 (start == goal, path of length 1) is hit at t=5 by agent 1.
     const Instance in = vtest::instance({"......"}, {{3, 0}, {0, 0}}, {{3, 0}, {5, 0}});
-    const Plan plan = vtest::plan_of({{{3, 0}}, {{0, 0}, {0, 0}, {0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}}});
+    const Plan plan = vtest::plan_of(
+        {{{3, 0}}, {{0, 0}, {0, 0}, {0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}}});
     CHECK(first(in, plan) ==
           "vertex conflict: agents 0 and 1 both at (3,0) at t=5 (agent 0 has finished and waits "
           "at its goal since t=0)");
@@ -289,15 +345,17 @@ TEST_CASE("the plan file's claims can be ignored", "[check]") {
     plan.soc = 9;
     plan.makespan = 9;
     CHECK(vtest::all(ring(), plan) ==
-          std::vector<std::string>{"cost: the plan file says soc 9 but the plan's soc is 4",
-                                   "cost: the plan file says makespan 9 but the plan's makespan is 2"});
+          std::vector<std::string>{
+              "cost: the plan file says soc 9 but the plan's soc is 4",
+              "cost: the plan file says makespan 9 but the plan's makespan is 2"});
     CheckOptions o;
     o.check_plan_claims = false;
     CHECK(first(ring(), plan, o) == "valid");
 }
 
 TEST_CASE("a count mismatch mentions the status of an empty plan", "[check]") {
-    const Plan plan = parse_plan(R"({"status":"timeout","soc":null,"makespan":null,"paths":[]})", "p");
+    const Plan plan =
+        parse_plan(R"({"status":"timeout","soc":null,"makespan":null,"paths":[]})", "p");
     CHECK(first(ring(), plan) ==
           "count: the plan has 0 paths but the scenario has 2 agents (the plan's status is "
           "\"timeout\")");
@@ -349,11 +407,18 @@ TEST_CASE("MAPF Tracker: the other convention reaches goals but collides", "[che
 TEST_CASE("the JSON report", "[check][json]") {
     const Plan plan = parse_plan(cases()[7].json, "p");  // the vertex case
     const std::string json = report_to_json(check_plan(ring(), plan));
-    CHECK(json ==
-          R"J({"agents":2,"costs":[2,6],"makespan":6,"notes":[],"optimal_soc":null,"soc":8,)J"
-          R"J("steps":8,"truncated":true,"valid":false,"violations":[{"agents":[0,1],"cells":)J"
-          R"J([[2,0]],"kind":"vertex","message":"vertex conflict: agents 0 and 1 both at (2,0) at )J"
-          R"J(t=2 (agent 0 has finished and waits at its goal since t=2)","t":2}]})J");
+    CHECK(
+        json ==
+        R"J({"agents":2,"costs":[2,6],"makespan":6,"notes":[],"optimal_soc":null,"soc":8,)J"
+        R"J("steps":8,"truncated":true,"valid":false,"violations":[{"agents":[0,1],"cells":)J"
+        R"J([[2,0]],"kind":"vertex","message":"vertex conflict: agents 0 and 1 both at (2,0) at )J"
+        R"J(t=2 (agent 0 has finished and waits at its goal since t=2)","t":2}]})J");
+}
+
+TEST_CASE("check_plan requires one goal per start", "[check]") {
+    Instance in = ring();
+    in.goals.pop_back();
+    CHECK_THROWS_AS(check_plan(in, Plan{}), std::invalid_argument);
 }
 
 TEST_CASE("kind words", "[check]") {

@@ -48,7 +48,8 @@ TEST_CASE("the blocked set is an option", "[map]") {
 
 TEST_CASE("real-file quirks: CRLF, no final newline, header order, no type line", "[map]") {
     const Grid ref = parse_map(kMap, "m.map");
-    const std::string crlf = "type octile\r\nheight 3\r\nwidth 4\r\nmap\r\n.GS@\r\nOTW.\r\n....\r\n";
+    const std::string crlf =
+        "type octile\r\nheight 3\r\nwidth 4\r\nmap\r\n.GS@\r\nOTW.\r\n....\r\n";
     const std::string no_final = "type octile\nheight 3\nwidth 4\nmap\n.GS@\nOTW.\n....";
     const std::string order = "width 4\ntype octile\nheight 3\nmap\n.GS@\nOTW.\n....\n";
     const std::string no_type = "height 3\nwidth 4\nmap\n.GS@\nOTW.\n....\n";
@@ -124,8 +125,9 @@ TEST_CASE("grids built in code", "[map]") {
     CHECK(g.blocked({2, 0}));
     CHECK(g.index({1, 1}) == 4);
     CHECK(g.cell(4) == Cell{1, 1});
-    CHECK(vtest::input_error([] { Grid::from_rows({"..", "."}); }) ==
-          "<rows>:6: row 2 has 1 characters, expected width 2");
+    CHECK(vtest::input_error([] {
+              Grid::from_rows({"..", "."});
+          }) == "<rows>:6: row 2 has 1 characters, expected width 2");
     Grid h(2, 2);
     h.set_symbol({1, 1}, '@');
     CHECK(h.blocked({1, 1}));

@@ -1,7 +1,8 @@
 // The plan readers and writers: detection, every Tracker container, exact error
 // messages per format, and round trips (hand-made and RapidCheck properties).
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+
+#include <catch2/catch.hpp>
 
 #include "helpers.hpp"
 
@@ -146,8 +147,7 @@ TEST_CASE("malformed lacam files: exact messages", "[formats][lacam][errors]") {
         {"0:(0,0),\n2:(1,0),\n", "p:2: expected timestep 1, found 2"},
         {"1:(0,0),\n", "p:1: expected timestep 0, found 1"},
         {"0:(0,0),(1,1),\n1:(1,0),\n", "p:2: timestep 1 lists 1 positions but timestep 0 lists 2"},
-        {"agents=3\n0:(0,0),(1,1),\n",
-         "p:2: timestep 0 lists 2 positions but agents=3 (line 1)"},
+        {"agents=3\n0:(0,0),(1,1),\n", "p:2: timestep 0 lists 2 positions but agents=3 (line 1)"},
         {"0:(0,0),(1;1),\n", "p:1: expected ',' at column 11, found ';1),'"},
         {"0:(0,0)(1,1),\n", "p:1: expected ',' between positions at column 8, found '(1,1),'"},
         {"0:(0,x),\n", "p:1: expected an integer at column 6, found 'x),'"},
@@ -164,8 +164,7 @@ TEST_CASE("malformed lacam files: exact messages", "[formats][lacam][errors]") {
 }
 
 TEST_CASE("CBSH2-RTC paths are (row, column)", "[formats][cbsh]") {
-    const Plan p =
-        parse_plan("Agent 1: (1,2)->(2,2)->\nAgent 0: (0,0)->(0,1)->(1,1)->\n\n", "p");
+    const Plan p = parse_plan("Agent 1: (2,2)->(1,2)->\nAgent 0: (0,0)->(0,1)->(1,1)->\n\n", "p");
     CHECK(p.format == PlanFormat::cbsh);
     CHECK(p.paths == kTwo);
     // Without the trailing arrow, with spaces.
@@ -240,14 +239,15 @@ TEST_CASE("MAPF Tracker action strings in every container", "[formats][tracker]"
 
 TEST_CASE("malformed Tracker plans: exact messages", "[formats][tracker][errors]") {
     const std::vector<std::pair<std::string, std::string>> table = {
-        {"rrx\n", "p:1: unexpected character 'x' at position 3 of an action string (expected u, "
-                  "d, l, r, w or a count)"},
-        {"rr\nr r\n", "p:2: unexpected character ' ' at position 2 of an action string (expected "
-                      "u, d, l, r, w or a count)"},
+        {"rrx\n",
+         "p:1: unexpected character 'x' at position 3 of an action string (expected u, "
+         "d, l, r, w or a count)"},
+        {"rr\nr r\n",
+         "p:2: unexpected character ' ' at position 2 of an action string (expected "
+         "u, d, l, r, w or a count)"},
         {"0r\n", "p:1: action count 0 at position 1"},
         {"r3\n", "p:1: the count at position 2 has no action letter after it"},
-        {"99999999r\n",
-         "p:1: action count at position 1 is too large (more than 10000000 steps)"},
+        {"99999999r\n", "p:1: action count at position 1 is too large (more than 10000000 steps)"},
         {"- rr\nuu\n", "p:2: expected a YAML list item '- <actions>', found 'uu'"},
         {"map_name,agents,solution_plan\nm,2,\"rr\n", "p:2: a quoted CSV field is not closed"},
         {"map_name,agents,solution_plan\n", "p: the CSV has a header but no plan row"},
@@ -322,21 +322,22 @@ rc::Gen<std::vector<Path>> random_paths() {
     return rc::gen::mapcat(rc::gen::inRange(1, 7), [](int agents) {
         return rc::gen::container<std::vector<Path>>(
             static_cast<std::size_t>(agents),
-            rc::gen::map(rc::gen::pair(rc::gen::pair(rc::gen::inRange(-3, 12), rc::gen::inRange(-3, 12)),
-                                       rc::gen::container<std::vector<int>>(rc::gen::inRange(0, 5))),
-                         [](const auto& spec) {
-                             Path p{{spec.first.first, spec.first.second}};
-                             for (int m : spec.second) {
-                                 if (p.size() >= 12) break;
-                                 Cell c = p.back();
-                                 if (m == 1) ++c.x;
-                                 if (m == 2) --c.x;
-                                 if (m == 3) ++c.y;
-                                 if (m == 4) --c.y;
-                                 p.push_back(c);
-                             }
-                             return p;
-                         }));
+            rc::gen::map(
+                rc::gen::pair(rc::gen::pair(rc::gen::inRange(-3, 12), rc::gen::inRange(-3, 12)),
+                              rc::gen::container<std::vector<int>>(rc::gen::inRange(0, 5))),
+                [](const auto& spec) {
+                    Path p{{spec.first.first, spec.first.second}};
+                    for (int m : spec.second) {
+                        if (p.size() >= 12) break;
+                        Cell c = p.back();
+                        if (m == 1) ++c.x;
+                        if (m == 2) --c.x;
+                        if (m == 3) ++c.y;
+                        if (m == 4) --c.y;
+                        p.push_back(c);
+                    }
+                    return p;
+                }));
     });
 }
 

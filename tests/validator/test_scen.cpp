@@ -37,8 +37,7 @@ TEST_CASE("scenario variants: version 1.0, spaces, CRLF, all rows", "[scen]") {
     CHECK(parse_scen(b, "s.scen", grid()).starts == std::vector<Cell>{{2, 2}});
 }
 
-TEST_CASE("malformed scenarios are rejected with file:line and a clear message",
-          "[scen][errors]") {
+TEST_CASE("malformed scenarios are rejected with file:line and a clear message", "[scen][errors]") {
     const std::string v = "version 1\n";
     const std::string ok0 = row("0\tm.map\t4\t3\t0\t0\t3\t2\t5");
     struct Row {

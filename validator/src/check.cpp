@@ -7,22 +7,34 @@
 #include <cstdlib>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 namespace mapfv {
 
 std::string_view to_string(ViolationKind kind) {
     switch (kind) {
-        case ViolationKind::count: return "count";
-        case ViolationKind::start: return "start";
-        case ViolationKind::goal: return "goal";
-        case ViolationKind::bounds: return "bounds";
-        case ViolationKind::obstacle: return "obstacle";
-        case ViolationKind::jump: return "jump";
-        case ViolationKind::vertex: return "vertex";
-        case ViolationKind::edge: return "edge";
-        case ViolationKind::following: return "following";
-        case ViolationKind::rotation: return "rotation";
-        case ViolationKind::cost: return "cost";
+        case ViolationKind::count:
+            return "count";
+        case ViolationKind::start:
+            return "start";
+        case ViolationKind::goal:
+            return "goal";
+        case ViolationKind::bounds:
+            return "bounds";
+        case ViolationKind::obstacle:
+            return "obstacle";
+        case ViolationKind::jump:
+            return "jump";
+        case ViolationKind::vertex:
+            return "vertex";
+        case ViolationKind::edge:
+            return "edge";
+        case ViolationKind::following:
+            return "following";
+        case ViolationKind::rotation:
+            return "rotation";
+        case ViolationKind::cost:
+            return "cost";
     }
     return "?";
 }
@@ -47,9 +59,8 @@ std::string steps_text(std::size_t t) {
 std::string agent_word(std::size_t i) { return "agent " + std::to_string(i); }
 
 class Checker {
-public:
-    Checker(const Instance& instance, const Plan& plan, const CheckOptions& options,
-            Report& report)
+  public:
+    Checker(const Instance& instance, const Plan& plan, const CheckOptions& options, Report& report)
         : grid_(instance.grid),
           instance_(instance),
           plan_(plan),
@@ -79,7 +90,7 @@ public:
         if (!report_.valid()) tracker_convention_note();
     }
 
-private:
+  private:
     const Grid& grid_;
     const Instance& instance_;
     const Plan& plan_;
@@ -102,13 +113,19 @@ private:
         for (std::size_t i = 0; i < plan_.paths.size(); ++i) {
             const Path& p = plan_.paths[i];
             if (p.empty()) {
-                add({ViolationKind::start, {i}, std::nullopt, {},
+                add({ViolationKind::start,
+                     {i},
+                     std::nullopt,
+                     {},
                      "start: " + agent_word(i) + " has an empty path"});
                 goal_missed_ = true;
                 continue;
             }
             if (p.front() != instance_.starts[i])
-                add({ViolationKind::start, {i}, 0, {p.front()},
+                add({ViolationKind::start,
+                     {i},
+                     0,
+                     {p.front()},
                      "start: " + agent_word(i) + " starts at " + to_string(p.front()) +
                          " but its start is " + to_string(instance_.starts[i])});
         }
@@ -116,7 +133,10 @@ private:
             const Path& p = plan_.paths[i];
             if (!p.empty() && p.back() != instance_.goals[i]) {
                 goal_missed_ = true;
-                add({ViolationKind::goal, {i}, p.size() - 1, {p.back()},
+                add({ViolationKind::goal,
+                     {i},
+                     p.size() - 1,
+                     {p.back()},
                      "goal: " + agent_word(i) + " ends at " + to_string(p.back()) +
                          " but its goal is " + to_string(instance_.goals[i])});
             }
@@ -215,7 +235,10 @@ private:
                         if (i < j || !j_reports) {
                             const std::size_t lo = std::min(i, j), hi = std::max(i, j);
                             const Cell lo_from = lo == i ? u : v, hi_from = lo == i ? v : u;
-                            step.push_back({ViolationKind::edge, {lo, hi}, t, {lo_from, hi_from},
+                            step.push_back({ViolationKind::edge,
+                                            {lo, hi},
+                                            t,
+                                            {lo_from, hi_from},
                                             "edge conflict: agents " + std::to_string(lo) +
                                                 " and " + std::to_string(hi) + " swap cells " +
                                                 to_string(lo_from) + " and " + to_string(hi_from) +
@@ -228,9 +251,9 @@ private:
                     }
                 }
             }
-            if (!followers.empty()) following_and_rotations(t, followers, leader, leader_stamp,
-                                                            visit_stamp, walk_of, cycle_stamp,
-                                                            step, pos);
+            if (!followers.empty())
+                following_and_rotations(t, followers, leader, leader_stamp, visit_stamp, walk_of,
+                                        cycle_stamp, step, pos);
 
             // Pass B: bounds, obstacles, jumps and vertex conflicts at time t.
             for (std::size_t a = 0; a < active; ++a) {
@@ -238,13 +261,19 @@ private:
                 const Cell c = paths[i][t];
                 const bool inside = grid_.in_bounds(c);
                 if (!inside)
-                    step.push_back({ViolationKind::bounds, {i}, t, {c},
-                                    "bounds: " + agent_word(i) + " at " + to_string(c) + " at t=" +
-                                        std::to_string(t) + " is outside the " +
+                    step.push_back({ViolationKind::bounds,
+                                    {i},
+                                    t,
+                                    {c},
+                                    "bounds: " + agent_word(i) + " at " + to_string(c) +
+                                        " at t=" + std::to_string(t) + " is outside the " +
                                         std::to_string(grid_.width()) + "x" +
                                         std::to_string(grid_.height()) + " map"});
                 else if (grid_.blocked(c))
-                    step.push_back({ViolationKind::obstacle, {i}, t, {c},
+                    step.push_back({ViolationKind::obstacle,
+                                    {i},
+                                    t,
+                                    {c},
                                     "obstacle: " + agent_word(i) + " at " + to_string(c) +
                                         " at t=" + std::to_string(t) + " is on a blocked cell '" +
                                         std::string(1, grid_.symbol(c)) + "'"});
@@ -253,7 +282,10 @@ private:
                     const long long d = std::llabs(static_cast<long long>(c.x) - p.x) +
                                         std::llabs(static_cast<long long>(c.y) - p.y);
                     if (d > 1)
-                        step.push_back({ViolationKind::jump, {i}, t, {p, c},
+                        step.push_back({ViolationKind::jump,
+                                        {i},
+                                        t,
+                                        {p, c},
                                         "jump: " + agent_word(i) + " moves from " + to_string(p) +
                                             " to " + to_string(c) + " " + steps_text(t) +
                                             " (not a wait or a move to a 4-neighbour)"});
@@ -273,10 +305,11 @@ private:
             }
 
             if (!step.empty()) {
-                std::stable_sort(step.begin(), step.end(), [](const Violation& x, const Violation& y) {
-                    if (x.kind != y.kind) return x.kind < y.kind;
-                    return x.agents < y.agents;
-                });
+                std::stable_sort(step.begin(), step.end(),
+                                 [](const Violation& x, const Violation& y) {
+                                     if (x.kind != y.kind) return x.kind < y.kind;
+                                     return x.agents < y.agents;
+                                 });
                 for (Violation& v : step) add(std::move(v));
                 if (full()) {
                     if (t + 1 < horizon) report_.truncated = true;
@@ -289,14 +322,14 @@ private:
     Violation vertex(std::uint32_t j, std::uint32_t i, Cell c, std::size_t t) {
         const std::size_t lo = std::min(i, j), hi = std::max(i, j);
         std::string m = "vertex conflict: agents " + std::to_string(lo) + " and " +
-                        std::to_string(hi) + " both at " + to_string(c) + " at t=" +
-                        std::to_string(t);
+                        std::to_string(hi) + " both at " + to_string(c) +
+                        " at t=" + std::to_string(t);
         // Say so when one of them has finished: it is at its goal for good (a passer-by).
         for (const std::size_t a : {lo, hi}) {
             const std::int64_t cost = report_.costs[a];
             if (cost >= 0 && static_cast<std::int64_t>(t) >= cost)
-                m += " (" + agent_word(a) + " has finished and waits at its goal since t=" +
-                     std::to_string(cost) + ")";
+                m += " (" + agent_word(a) +
+                     " has finished and waits at its goal since t=" + std::to_string(cost) + ")";
         }
         return {ViolationKind::vertex, {lo, hi}, t, {c}, m};
     }
@@ -309,8 +342,8 @@ private:
                                  const std::vector<std::size_t>& leader_stamp,
                                  std::vector<std::size_t>& visit_stamp,
                                  std::vector<std::size_t>& walk_of,
-                                 std::vector<std::size_t>& cycle_stamp, std::vector<Violation>& step,
-                                 const Pos& pos) {
+                                 std::vector<std::size_t>& cycle_stamp,
+                                 std::vector<Violation>& step, const Pos& pos) {
         std::sort(followers.begin(), followers.end());
         std::vector<std::uint32_t> chain;
         for (const std::uint32_t f : followers) {
@@ -341,9 +374,11 @@ private:
             const std::uint32_t j = leader[i];
             const Cell v = pos(i, t);
             step.push_back({ViolationKind::following,
-                            {std::min<std::size_t>(i, j), std::max<std::size_t>(i, j)}, t, {v},
-                            "following: " + agent_word(i) + " moves into " + to_string(v) +
-                                " as " + agent_word(j) + " leaves it, " + steps_text(t)});
+                            {std::min<std::size_t>(i, j), std::max<std::size_t>(i, j)},
+                            t,
+                            {v},
+                            "following: " + agent_word(i) + " moves into " + to_string(v) + " as " +
+                                agent_word(j) + " leaves it, " + steps_text(t)});
         }
     }
 
@@ -391,7 +426,10 @@ private:
         auto claim = [&](std::optional<std::int64_t> claimed, std::int64_t actual,
                          const std::string& what, const std::string& source) {
             if (claimed && *claimed != actual)
-                add({ViolationKind::cost, {}, std::nullopt, {},
+                add({ViolationKind::cost,
+                     {},
+                     std::nullopt,
+                     {},
                      "cost: " + source + " " + what + " " + std::to_string(*claimed) +
                          " but the plan's " + what + " is " + std::to_string(actual)});
         };
@@ -407,6 +445,10 @@ private:
 }  // namespace
 
 Report check_plan(const Instance& instance, const Plan& plan, const CheckOptions& options) {
+    if (instance.goals.size() != instance.starts.size())
+        throw std::invalid_argument("check_plan: the instance has " +
+                                    std::to_string(instance.starts.size()) + " starts but " +
+                                    std::to_string(instance.goals.size()) + " goals");
     Report report;
     Checker(instance, plan, options, report).run();
     return report;

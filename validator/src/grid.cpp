@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -114,20 +113,21 @@ Grid parse_map(std::string_view text, const std::string& file, const MapOptions&
                              "unknown header line '" + detail::excerpt(t) +
                                  "' (expected 'type', 'height', 'width' or 'map')");
         if (fields.size() != 2)
-            throw InputError(file, line.number, "expected '" + key + " <value>', found '" +
-                                                    detail::excerpt(t) + "'");
+            throw InputError(file, line.number,
+                             "expected '" + key + " <value>', found '" + detail::excerpt(t) + "'");
         std::size_t& seen = key == "type" ? type_line : key == "height" ? height_line : width_line;
         if (seen != 0)
-            throw InputError(file, line.number,
-                             "a second '" + key + "' line (the first is line " +
-                                 std::to_string(seen) + ")");
+            throw InputError(
+                file, line.number,
+                "a second '" + key + "' line (the first is line " + std::to_string(seen) + ")");
         seen = line.number;
         if (key == "height") height = header_size(line, key, fields[1], file);
         if (key == "width") width = header_size(line, key, fields[1], file);
     }
     if (!saw_map)
-        throw InputError(file, 0, "no 'map' line: the header (type, height, width) must end "
-                                  "with a line 'map'");
+        throw InputError(file, 0,
+                         "no 'map' line: the header (type, height, width) must end "
+                         "with a line 'map'");
     const std::size_t map_line = lines[i - 1].number;
     if (!height) throw InputError(file, map_line, "the header has no 'height' line");
     if (!width) throw InputError(file, map_line, "the header has no 'width' line");
@@ -158,9 +158,8 @@ Grid parse_map(std::string_view text, const std::string& file, const MapOptions&
                                      std::string(kMapSymbols) + ")");
         if (row.size() != static_cast<std::size_t>(*width))
             throw InputError(file, line.number,
-                             "row " + std::to_string(y + 1) + " has " +
-                                 std::to_string(row.size()) + " characters, expected width " +
-                                 std::to_string(*width));
+                             "row " + std::to_string(y + 1) + " has " + std::to_string(row.size()) +
+                                 " characters, expected width " + std::to_string(*width));
         symbols.append(row);
     }
     for (; i < lines.size(); ++i)
@@ -175,12 +174,18 @@ std::string read_text_file(const std::filesystem::path& file) {
     std::error_code ec;
     if (std::filesystem::is_directory(file, ec))
         throw InputError(file.string(), 0, "is a directory, not a file");
-    std::ifstream in(file, std::ios::binary);
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
     if (!in) throw InputError(file.string(), 0, "cannot open file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw InputError(file.string(), 0, "cannot read file");
-    return std::move(buffer).str();
+    const std::streamoff size = in.tellg();
+    std::string text;
+    if (size > 0) {
+        text.resize(static_cast<std::size_t>(size));
+        in.seekg(0);
+        in.read(text.data(), size);
+    }
+    if (in.bad() || (size > 0 && in.gcount() != size))
+        throw InputError(file.string(), 0, "cannot read file");
+    return text;
 }
 
 Grid read_map(const std::filesystem::path& file, const MapOptions& options) {

@@ -21,7 +21,13 @@ InputError::InputError(std::string file, std::size_t line, std::string message)
       message_(std::move(message)) {}
 
 std::string to_string(Cell c) {
-    return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")";
+    // Appended piece by piece: GCC 12 gives a false -Wrestrict on "(" + to_string() at -O2.
+    std::string s = "(";
+    s += std::to_string(c.x);
+    s += ',';
+    s += std::to_string(c.y);
+    s += ')';
+    return s;
 }
 
 }  // namespace mapfv

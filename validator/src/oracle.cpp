@@ -16,10 +16,14 @@ namespace mapfv {
 
 std::string to_string(OracleStatus status) {
     switch (status) {
-        case OracleStatus::optimal: return "optimal";
-        case OracleStatus::infeasible: return "infeasible";
-        case OracleStatus::too_large: return "too_large";
-        case OracleStatus::limit_reached: return "limit_reached";
+        case OracleStatus::optimal:
+            return "optimal";
+        case OracleStatus::infeasible:
+            return "infeasible";
+        case OracleStatus::too_large:
+            return "too_large";
+        case OracleStatus::limit_reached:
+            return "limit_reached";
     }
     return "?";
 }
@@ -29,7 +33,7 @@ namespace {
 constexpr int kUnreachable = std::numeric_limits<int>::max();
 
 class JointSearch {
-public:
+  public:
     JointSearch(const Instance& instance, const OracleOptions& options)
         : instance_(instance), options_(options), k_(instance.num_agents()) {}
 
@@ -40,8 +44,10 @@ public:
         std::uint64_t bound = 1;
         bool over = false;
         for (std::size_t i = 0; i < k_ && !over; ++i) {
-            if (bound > options_.max_joint_states / base) over = true;
-            else bound *= base;
+            if (bound > options_.max_joint_states / base)
+                over = true;
+            else
+                bound *= base;
         }
         if (over) {
             result.status = OracleStatus::too_large;
@@ -65,15 +71,15 @@ public:
         return search(result);
     }
 
-private:
+  private:
     const Instance& instance_;
     const OracleOptions& options_;
     const std::size_t k_;
-    std::vector<Cell> free_;                     // free id -> cell
-    std::vector<int> id_of_;                     // grid index -> free id or -1
-    std::vector<std::vector<int>> moves_;        // free id -> {itself, neighbours}
-    std::vector<int> start_, goal_;              // per agent, free ids
-    std::vector<std::vector<int>> dist_;         // per agent: free id -> distance to goal
+    std::vector<Cell> free_;               // free id -> cell
+    std::vector<int> id_of_;               // grid index -> free id or -1
+    std::vector<std::vector<int>> moves_;  // free id -> {itself, neighbours}
+    std::vector<int> start_, goal_;        // per agent, free ids
+    std::vector<std::vector<int>> dist_;   // per agent: free id -> distance to goal
     std::uint64_t base_ = 0;
     std::vector<std::uint64_t> pow_;
 
@@ -138,7 +144,9 @@ private:
             code /= base_;
         }
     }
-    int cell_of(const std::vector<int>& s, std::size_t i) const { return s[i] < 0 ? goal_[i] : s[i]; }
+    int cell_of(const std::vector<int>& s, std::size_t i) const {
+        return s[i] < 0 ? goal_[i] : s[i];
+    }
 
     // Sum of the distances of the agents not done; kUnreachable if one cannot finish.
     std::int64_t heuristic(const std::vector<int>& s) const {
@@ -308,7 +316,8 @@ private:
         for (std::size_t i = 0; i < k_; ++i) {
             Path p;
             for (std::int64_t t = 0; t <= done_at[i]; ++t)
-                p.push_back(free_[static_cast<std::size_t>(timeline[static_cast<std::size_t>(t)][i])]);
+                p.push_back(
+                    free_[static_cast<std::size_t>(timeline[static_cast<std::size_t>(t)][i])]);
             p = trim_trailing_waits(std::move(p));
             check += path_cost(p, instance_.goals[i]);
             plan.paths.push_back(std::move(p));
@@ -345,12 +354,16 @@ void check_optimality(Report& report, const OracleResult& oracle) {
         if (report.soc && *report.soc != oracle.soc) {
             std::string m = "cost: the plan's soc is " + std::to_string(*report.soc) +
                             " but the optimum is " + std::to_string(oracle.soc) + " (exact oracle)";
-            if (*report.soc < oracle.soc) m += "; a valid plan below the optimum: mapfv is inconsistent";
+            if (*report.soc < oracle.soc)
+                m += "; a valid plan below the optimum: mapfv is inconsistent";
             report.violations.push_back({ViolationKind::cost, {}, std::nullopt, {}, m});
         }
     } else if (oracle.status == OracleStatus::infeasible && report.valid()) {
         report.violations.push_back(
-            {ViolationKind::cost, {}, std::nullopt, {},
+            {ViolationKind::cost,
+             {},
+             std::nullopt,
+             {},
              "cost: the exact oracle proved the instance infeasible, yet the plan is valid: mapfv "
              "is inconsistent"});
     }

@@ -13,11 +13,16 @@ namespace mapfv {
 
 std::string_view to_string(PlanFormat format) {
     switch (format) {
-        case PlanFormat::automatic: return "auto";
-        case PlanFormat::json: return "json";
-        case PlanFormat::lacam: return "lacam";
-        case PlanFormat::cbsh: return "cbsh";
-        case PlanFormat::tracker: return "tracker";
+        case PlanFormat::automatic:
+            return "auto";
+        case PlanFormat::json:
+            return "json";
+        case PlanFormat::lacam:
+            return "lacam";
+        case PlanFormat::cbsh:
+            return "cbsh";
+        case PlanFormat::tracker:
+            return "tracker";
     }
     return "?";
 }
@@ -119,10 +124,14 @@ Plan parse_plan(std::string_view text, const std::string& file, const ReadOption
                                  "(use --format tracker)");
             return p;
         }
-        case PlanFormat::lacam: return detail::parse_lacam_plan(text, file);
-        case PlanFormat::cbsh: return detail::parse_cbsh_plan(text, file);
-        case PlanFormat::tracker: return detail::parse_tracker_plan(text, file, options);
-        case PlanFormat::automatic: break;
+        case PlanFormat::lacam:
+            return detail::parse_lacam_plan(text, file);
+        case PlanFormat::cbsh:
+            return detail::parse_cbsh_plan(text, file);
+        case PlanFormat::tracker:
+            return detail::parse_tracker_plan(text, file, options);
+        case PlanFormat::automatic:
+            break;
     }
     throw std::logic_error("parse_plan: no format");
 }
@@ -133,11 +142,16 @@ Plan read_plan(const std::filesystem::path& file, const ReadOptions& options) {
 
 std::string write_plan(const Plan& plan, PlanFormat format, const WriteOptions& options) {
     switch (format) {
-        case PlanFormat::json: return detail::write_json_plan(plan);
-        case PlanFormat::lacam: return detail::write_lacam_plan(plan, options);
-        case PlanFormat::cbsh: return detail::write_cbsh_plan(plan);
-        case PlanFormat::tracker: return detail::write_tracker_plan(plan, options);
-        case PlanFormat::automatic: break;
+        case PlanFormat::json:
+            return detail::write_json_plan(plan);
+        case PlanFormat::lacam:
+            return detail::write_lacam_plan(plan, options);
+        case PlanFormat::cbsh:
+            return detail::write_cbsh_plan(plan);
+        case PlanFormat::tracker:
+            return detail::write_tracker_plan(plan, options);
+        case PlanFormat::automatic:
+            break;
     }
     throw std::invalid_argument("write_plan: choose a format (not auto)");
 }

@@ -28,8 +28,8 @@ Plan parse_cbsh_plan(std::string_view text, const std::string& file) {
         }
         if (line_of[a] != 0)
             throw InputError(file, line.number,
-                             "a second path for agent " + std::to_string(a) + " (the first is on line " +
-                                 std::to_string(line_of[a]) + ")");
+                             "a second path for agent " + std::to_string(a) +
+                                 " (the first is on line " + std::to_string(line_of[a]) + ")");
         line_of[a] = line.number;
         Path& path = plan.paths[a];
         while (!r.at_end()) {
@@ -54,8 +54,10 @@ std::string write_cbsh_plan(const Plan& plan) {
             throw std::invalid_argument("write_plan(cbsh): agent " + std::to_string(i) +
                                         " has an empty path");
         out += "Agent " + std::to_string(i) + ": ";
-        for (Cell c : trim_trailing_waits(plan.paths[i]))
-            out += "(" + std::to_string(c.y) + "," + std::to_string(c.x) + ")->";
+        for (Cell c : trim_trailing_waits(plan.paths[i])) {
+            out += to_string(Cell{c.y, c.x});  // (row, column)
+            out += "->";
+        }
         out += '\n';
     }
     return out;

@@ -15,8 +15,7 @@ Plan parse_json_plan(std::string_view text, const std::string& file, const ReadO
 Plan parse_lacam_plan(std::string_view text, const std::string& file);
 Plan parse_cbsh_plan(std::string_view text, const std::string& file);
 /// Plain lines, a YAML list, or CSV (with a "solution_plan" header or without).
-Plan parse_tracker_plan(std::string_view text, const std::string& file,
-                        const ReadOptions& options);
+Plan parse_tracker_plan(std::string_view text, const std::string& file, const ReadOptions& options);
 
 /// One action string per agent, each with the line it came from.
 struct TrackerString {

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <iterator>
 #include <limits>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "mapfv/input_error.hpp"
 #include "plan_formats.hpp"
@@ -18,7 +17,7 @@ namespace {
 // A char iterator that records how far the parser has read, so that the SAX
 // handler knows the position (and so the line) of each value.
 class TrackingIterator {
-public:
+  public:
     using iterator_category = std::forward_iterator_tag;
     using value_type = char;
     using difference_type = std::ptrdiff_t;
@@ -42,7 +41,7 @@ public:
         return a.p_ == b.p_;
     }
 
-private:
+  private:
     const char* p_ = nullptr;
     const char** furthest_ = nullptr;
 };
@@ -50,7 +49,7 @@ private:
 using json = nlohmann::json;
 
 class PlanSax {
-public:
+  public:
     PlanSax(std::string_view text, const std::string& file, const char* const* furthest)
         : text_(text), file_(file), furthest_(furthest) {}
 
@@ -79,9 +78,16 @@ public:
             return true;
         }
         switch (stack_.back()) {
-            case Ctx::skip: ++skip_depth_; return true;
-            case Ctx::object: value_for_key(Scalar::other); begin_skip(); return true;
-            default: wrong_value(); return false;
+            case Ctx::skip:
+                ++skip_depth_;
+                return true;
+            case Ctx::object:
+                value_for_key(Scalar::other);
+                begin_skip();
+                return true;
+            default:
+                wrong_value();
+                return false;
         }
     }
     bool start_array(std::size_t) {
@@ -91,7 +97,9 @@ public:
             return true;
         }
         switch (stack_.back()) {
-            case Ctx::skip: ++skip_depth_; return true;
+            case Ctx::skip:
+                ++skip_depth_;
+                return true;
             case Ctx::object:
                 if (key_ == "paths") {
                     saw_paths = true;
@@ -109,7 +117,9 @@ public:
                 cell_n_ = 0;
                 stack_.push_back(Ctx::cell);
                 return true;
-            default: wrong_value(); return false;
+            default:
+                wrong_value();
+                return false;
         }
     }
     bool end_object() { return end(); }
@@ -135,19 +145,19 @@ public:
         std::string what = ex.what();
         // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
         const std::size_t column = what.find("column ");
-        const std::size_t colon = column == std::string::npos ? what.find("] ")
-                                                              : what.find(": ", column);
+        const std::size_t colon =
+            column == std::string::npos ? what.find("] ") : what.find(": ", column);
         if (colon != std::string::npos) what = what.substr(colon + 2);
         // At the end of the input, point at the last line with content.
         std::size_t offset = std::min(position == 0 ? 0 : position - 1, text_.size());
         if (offset == text_.size())
-            while (offset > 0 && std::string_view(" \t\r\n").find(text_[offset - 1]) !=
-                                     std::string_view::npos)
+            while (offset > 0 &&
+                   std::string_view(" \t\r\n").find(text_[offset - 1]) != std::string_view::npos)
                 --offset;
         throw InputError(file_, line_of_offset(text_, offset), "JSON " + what);
     }
 
-private:
+  private:
     enum class Ctx { object, paths, path, cell, list, skip };
     enum class Scalar { null, integer, huge, string, other };
 
@@ -214,7 +224,8 @@ private:
                              "expected a JSON object (a hocbs plan) or a list of strings (MAPF "
                              "Tracker)");
         switch (stack_.back()) {
-            case Ctx::skip: return true;
+            case Ctx::skip:
+                return true;
             case Ctx::object:
                 value_for_key(kind);
                 if (key_ == "status") plan.status = *s;
@@ -233,7 +244,8 @@ private:
                 if (kind != Scalar::string) wrong_value();
                 strings.push_back({std::move(*s), line()});
                 return true;
-            default: wrong_value();
+            default:
+                wrong_value();
         }
     }
 };

@@ -102,7 +102,10 @@ std::string write_lacam_plan(const Plan& plan, const WriteOptions& options) {
     std::size_t length = 0;
     for (const Path& p : plan.paths) length = std::max(length, p.size());
     auto cells = [](std::string& out, const std::vector<Cell>& v) {
-        for (Cell c : v) out += "(" + std::to_string(c.x) + "," + std::to_string(c.y) + "),";
+        for (Cell c : v) {
+            out += to_string(c);
+            out += ',';
+        }
     };
     std::vector<Cell> starts = options.starts, goals = options.goals;
     for (const Path& p : plan.paths) {
@@ -110,12 +113,11 @@ std::string write_lacam_plan(const Plan& plan, const WriteOptions& options) {
         if (options.starts.empty()) starts.push_back(p.front());
         if (options.goals.empty()) goals.push_back(p.back());
     }
-    std::string out = "agents=" + std::to_string(plan.paths.size()) + "\nmap_file=" +
-                      options.map_file + "\nsolver=" + options.solver +
-                      "\nsolved=" + (plan.paths.empty() ? "0" : "1") +
-                      "\nsoc=" + std::to_string(plan.soc.value_or(soc)) +
-                      "\nmakespan=" + std::to_string(plan.makespan.value_or(makespan)) +
-                      "\ncomp_time=0\nstarts=";
+    std::string out =
+        "agents=" + std::to_string(plan.paths.size()) + "\nmap_file=" + options.map_file +
+        "\nsolver=" + options.solver + "\nsolved=" + (plan.paths.empty() ? "0" : "1") +
+        "\nsoc=" + std::to_string(plan.soc.value_or(soc)) +
+        "\nmakespan=" + std::to_string(plan.makespan.value_or(makespan)) + "\ncomp_time=0\nstarts=";
     cells(out, starts);
     out += "\ngoals=";
     cells(out, goals);

@@ -67,11 +67,20 @@ std::vector<Path> decode_tracker_actions(const std::vector<std::string>& expande
         p.push_back(c);
         for (char a : expanded[i]) {
             switch (a) {
-                case 'u': c.y -= down; break;
-                case 'd': c.y += down; break;
-                case 'l': c.x -= 1; break;
-                case 'r': c.x += 1; break;
-                default: break;  // 'w'
+                case 'u':
+                    c.y -= down;
+                    break;
+                case 'd':
+                    c.y += down;
+                    break;
+                case 'l':
+                    c.x -= 1;
+                    break;
+                case 'r':
+                    c.x += 1;
+                    break;
+                default:
+                    break;  // 'w'
             }
             p.push_back(c);
         }
@@ -92,11 +101,16 @@ std::string encode_tracker_actions(const Path& path, bool flip_up_down) {
         const long dx = static_cast<long>(p[t].x) - p[t - 1].x;
         const long dy = static_cast<long>(p[t].y) - p[t - 1].y;
         char a;
-        if (dx == 0 && dy == 0) a = 'w';
-        else if (dx == 1 && dy == 0) a = 'r';
-        else if (dx == -1 && dy == 0) a = 'l';
-        else if (dx == 0 && dy == 1) a = flip_up_down ? 'u' : 'd';
-        else if (dx == 0 && dy == -1) a = flip_up_down ? 'd' : 'u';
+        if (dx == 0 && dy == 0)
+            a = 'w';
+        else if (dx == 1 && dy == 0)
+            a = 'r';
+        else if (dx == -1 && dy == 0)
+            a = 'l';
+        else if (dx == 0 && dy == 1)
+            a = flip_up_down ? 'u' : 'd';
+        else if (dx == 0 && dy == -1)
+            a = flip_up_down ? 'd' : 'u';
         else
             throw std::invalid_argument("cannot write " + to_string(p[t - 1]) + " -> " +
                                         to_string(p[t]) + " as a MAPF Tracker action");
@@ -210,18 +224,27 @@ std::vector<TrackerString> tracker_csv_with_header(std::string_view text, const 
     if (rows.size() != 1)
         throw InputError(file, 0,
                          "the CSV holds " + std::to_string(records.size() - 1) + " plans and " +
-                             std::to_string(rows.size()) + " of them have agents=" +
-                             std::to_string(k) + "; keep one row");
+                             std::to_string(rows.size()) +
+                             " of them have agents=" + std::to_string(k) + "; keep one row");
     const CsvRecord& row = *rows.front();
     if (plan_col >= row.fields.size())
         throw InputError(file, row.line, "the row has no solution_plan field");
     // Agents are separated by real newlines or by a literal "\n".
-    std::string plan = row.fields[plan_col];
-    for (std::size_t p; (p = plan.find("\\n")) != std::string::npos;) plan.replace(p, 2, "\n");
+    std::string plan;
+    const std::string& field = row.fields[plan_col];
+    for (std::size_t i = 0; i < field.size(); ++i) {
+        if (field[i] == '\\' && i + 1 < field.size() && field[i + 1] == 'n') {
+            plan += '\n';
+            ++i;
+        } else {
+            plan += field[i];
+        }
+    }
     std::vector<TrackerString> out;
     const std::size_t base = row.line;
     std::size_t offset = 0;
-    for (const Line& l : split_lines(plan)) out.push_back({std::string(trim(l.text)), base + offset++});
+    for (const Line& l : split_lines(plan))
+        out.push_back({std::string(trim(l.text)), base + offset++});
     return out;
 }
 
@@ -250,9 +273,9 @@ Plan parse_tracker_plan(std::string_view text, const std::string& file,
             std::string_view t = trim(lines[i].text);
             if (t.empty() || t == "---" || t.front() == '#') continue;
             if (t.front() != '-')
-                throw InputError(file, lines[i].number,
-                                 "expected a YAML list item '- <actions>', found '" +
-                                     excerpt(t) + "'");
+                throw InputError(
+                    file, lines[i].number,
+                    "expected a YAML list item '- <actions>', found '" + excerpt(t) + "'");
             strings.push_back({std::string(unquote(t.substr(1))), lines[i].number});
         }
     } else {  // one string per line, or comma-separated strings

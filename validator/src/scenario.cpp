@@ -31,8 +31,7 @@ std::vector<std::string_view> scen_fields(std::string_view line) {
     return fields;
 }
 
-int int_field(std::string_view value, const char* name, const std::string& file,
-              std::size_t line) {
+int int_field(std::string_view value, const char* name, const std::string& file, std::size_t line) {
     auto v = detail::parse_int64(value);
     if (!v || *v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max())
         throw InputError(file, line,

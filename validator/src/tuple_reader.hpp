@@ -13,7 +13,7 @@ namespace mapfv::detail {
 
 // A cursor over one line for "(a,b)" tuples; errors name the 1-based column.
 class TupleReader {
-public:
+  public:
     TupleReader(std::string_view s, const std::string& file, std::size_t line)
         : s_(s), file_(file), line_(line) {}
     void skip_spaces() {
@@ -62,7 +62,7 @@ public:
     }
     std::size_t pos() const { return i_; }
 
-private:
+  private:
     std::string_view s_;
     const std::string& file_;
     std::size_t line_;

@@ -44,9 +44,9 @@ struct Violation {
 };
 
 struct CheckOptions {
-    bool allow_following = true;  ///< false: report `following` (implies no rotations)
-    bool allow_rotations = true;  ///< false: report `rotation`
-    std::optional<std::int64_t> claimed_soc;       ///< from the user (--claimed-soc)
+    bool allow_following = true;              ///< false: report `following` (implies no rotations)
+    bool allow_rotations = true;              ///< false: report `rotation`
+    std::optional<std::int64_t> claimed_soc;  ///< from the user (--claimed-soc)
     std::optional<std::int64_t> claimed_makespan;  ///< from the user
     bool check_plan_claims = true;  ///< also compare plan.soc / plan.makespan (from the file)
     /// Stop after this many violations (1: the first one only); 0 = report all.
@@ -61,7 +61,7 @@ struct Report {
     /// SOC and makespan (FORMATS.md), known when every path ends at its goal.
     std::optional<std::int64_t> soc;
     std::optional<std::int64_t> makespan;
-    std::vector<std::int64_t> costs;  ///< per agent; -1 if it does not end at its goal
+    std::vector<std::int64_t> costs;          ///< per agent; -1 if it does not end at its goal
     std::optional<std::int64_t> optimal_soc;  ///< set by check_optimality
     std::vector<std::string> notes;           ///< hints, e.g. about the Tracker up/down convention
 

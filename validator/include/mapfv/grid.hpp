@@ -24,7 +24,7 @@ struct MapOptions {
 };
 
 class Grid {
-public:
+  public:
     /// Largest accepted width or height, and largest number of cells.
     static constexpr int kMaxSide = 65536;
     static constexpr std::size_t kMaxCells = std::size_t{1} << 26;
@@ -67,7 +67,7 @@ public:
     void set_blocked_set(const std::string& blocked);
     const std::string& blocked_set() const noexcept { return blocked_set_; }
 
-private:
+  private:
     int width_ = 0;
     int height_ = 0;
     std::string symbols_;

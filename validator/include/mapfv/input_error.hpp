@@ -11,14 +11,14 @@ namespace mapfv {
 /// what() is "FILE:LINE: message", or "FILE: message" when line() is 0 (the error
 /// concerns the whole file, e.g. it cannot be opened or a row is missing).
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(std::string file, std::size_t line, std::string message);
 
     const std::string& file() const noexcept { return file_; }
     std::size_t line() const noexcept { return line_; }  ///< 1-based; 0 = not applicable
     const std::string& message() const noexcept { return message_; }
 
-private:
+  private:
     std::string file_;
     std::size_t line_;
     std::string message_;

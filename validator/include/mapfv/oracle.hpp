@@ -34,11 +34,11 @@ std::string to_string(OracleStatus status);
 
 struct OracleResult {
     OracleStatus status = OracleStatus::limit_reached;
-    std::int64_t soc = -1;    ///< the optimal SOC when status == optimal
-    Plan plan;                ///< an optimal plan (trailing waits trimmed, status "optimal")
+    std::int64_t soc = -1;  ///< the optimal SOC when status == optimal
+    Plan plan;              ///< an optimal plan (trailing waits trimmed, status "optimal")
     std::uint64_t expanded = 0;
     std::uint64_t generated = 0;
-    std::string message;      ///< why, for too_large / limit_reached / infeasible
+    std::string message;  ///< why, for too_large / limit_reached / infeasible
 };
 
 /// Optimal sum of costs of `instance` (FORMATS.md: an agent's cost is its last

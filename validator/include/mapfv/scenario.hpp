@@ -34,8 +34,7 @@ Instance read_scen(const std::filesystem::path& file, const Grid& grid,
 /// read_map + read_scen.
 Instance read_instance(const std::filesystem::path& map_file,
                        const std::filesystem::path& scen_file,
-                       std::optional<std::size_t> k = std::nullopt,
-                       const MapOptions& options = {});
+                       std::optional<std::size_t> k = std::nullopt, const MapOptions& options = {});
 
 /// "version 1" and one row per agent (bucket 0, the given map name, W, H, start,
 /// goal, and the 4-connected distance ignoring other agents as the optimal length;

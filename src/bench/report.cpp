@@ -1,0 +1,294 @@
+// Report: success/runtime tables and plots per map, Table 1 style comparisons.
+#include "bench/report.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "cbs/solver_config.hpp"
+#include "io/input_error.hpp"
+
+extern char** environ;
+
+namespace hocbs::bench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fixed(double v, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+// A map name as a file stem (they are already; this guards odd characters).
+std::string stem(const std::string& s) {
+    std::string out;
+    for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+    return out.empty() ? "map" : out;
+}
+
+std::string gp_quote(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+    if (!out) throw InputError(p.string(), 0, "cannot write file");
+}
+
+// Solver names in the order of the variant table, then the rest alphabetically.
+std::vector<std::string> ordered_solvers(const std::set<std::string>& present) {
+    std::vector<std::string> out;
+    for (const std::string& n : variant_names())
+        if (present.count(n)) out.push_back(n);
+    for (const std::string& n : present)
+        if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+    return out;
+}
+
+struct Cellstats {
+    int runs = 0;
+    int solved = 0;
+    double runtime_sum = 0;
+};
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> default_comparisons(const std::vector<RunRecord>& records) {
+    std::set<std::string> present;
+    for (const RunRecord& r : records) present.insert(r.solver);
+    std::vector<std::pair<std::string, std::string>> out;
+    const std::vector<std::string> solvers = ordered_solvers(present);
+    for (const std::string& a : solvers) {
+        const auto ca = config_from_name(a);
+        if (!ca || ca->head_on) continue;
+        for (const std::string& b : solvers) {
+            const auto cb = config_from_name(b);
+            if (!cb || !cb->head_on) continue;
+            SolverConfig with_h = *ca;
+            with_h.head_on = true;
+            if (with_h == *cb) out.emplace_back(a, b);
+        }
+    }
+    return out;
+}
+
+ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOptions& options) {
+    ReportOutcome outcome;
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    if (ec) throw InputError(options.out_dir.string(), 0, "cannot create folder: " + ec.message());
+
+    // map -> solver -> k -> stats
+    std::map<std::string, std::map<std::string, std::map<int, Cellstats>>> by_map;
+    std::map<std::string, std::set<int>> ks;
+    std::map<std::string, std::set<std::string>> solvers_of;
+    int invalid = 0, crashed = 0, errors = 0;
+    for (const RunRecord& r : records) {
+        Cellstats& c = by_map[r.map][r.solver][r.k];
+        ++c.runs;
+        if (r.solved()) ++c.solved;
+        c.runtime_sum += r.runtime_s;
+        ks[r.map].insert(r.k);
+        solvers_of[r.map].insert(r.solver);
+        if (r.valid == "0") ++invalid;
+        if (r.status == "crashed") ++crashed;
+        if (r.status == "error") ++errors;
+    }
+    const auto comparisons = options.compare.empty() ? default_comparisons(records) : options.compare;
+
+    std::ostringstream md;
+    md << "# Benchmark report\n\n";
+    if (!options.source.empty()) md << "Results: `" << options.source << "`, ";
+    int solved_total = 0;
+    for (const RunRecord& r : records) solved_total += r.solved() ? 1 : 0;
+    md << records.size() << " runs, " << solved_total << " solved (optimal, plan accepted by the validator)";
+    md << ", " << invalid << " with an invalid plan, " << crashed << " crashed, " << errors << " errors.\n\n";
+    if (invalid > 0) md << "**" << invalid << " plans were rejected by the validator: see the `violation` column.**\n\n";
+    {
+        // Over all maps: solved / runs per variant (e.g. "solves 62 of movingai-100").
+        std::map<std::string, std::pair<int, int>> overall;
+        std::set<std::string> present;
+        for (const RunRecord& r : records) {
+            auto& [solved, runs] = overall[r.solver];
+            solved += r.solved() ? 1 : 0;
+            ++runs;
+            present.insert(r.solver);
+        }
+        md << "| variant | solved | runs |\n|---|---:|---:|\n";
+        for (const std::string& v : ordered_solvers(present))
+            md << "| " << v << " | " << overall[v].first << " | " << overall[v].second << " |\n";
+        md << "\n";
+    }
+
+    std::ostringstream gp;
+    gp << "# gnuplot script written by hocbs bench report; run: gnuplot plots.gp\n"
+          "set terminal pngcairo size 800,500 noenhanced\n"
+          "set datafile missing \"-\"\n"
+          "set key outside right\n"
+          "set grid\n"
+          "set xlabel \"agents\"\n";
+    for (const auto& [map, per_solver] : by_map) {
+        const std::vector<std::string> solvers = ordered_solvers(solvers_of[map]);
+        const std::string s = stem(map);
+        // Data: k, then success rate (%) and mean runtime (s) per solver.
+        std::ostringstream dat;
+        dat << "# agents";
+        for (const std::string& v : solvers) dat << " \"" << v << " success%\" \"" << v << " runtime_s\"";
+        dat << "\n";
+        for (int k : ks[map]) {
+            dat << k;
+            for (const std::string& v : solvers) {
+                const auto it = per_solver.at(v).find(k);
+                if (it == per_solver.at(v).end() || it->second.runs == 0) {
+                    dat << " - -";
+                } else {
+                    dat << ' ' << fixed(100.0 * it->second.solved / it->second.runs, 2) << ' '
+                        << fixed(it->second.runtime_sum / it->second.runs, 4);
+                }
+            }
+            dat << "\n";
+        }
+        write_text(options.out_dir / (s + ".dat"), dat.str());
+        outcome.files.push_back(s + ".dat");
+        for (int plot = 0; plot < 2; ++plot) {
+            const bool success = plot == 0;
+            gp << "\nset output " << gp_quote(s + (success ? "-success.png" : "-runtime.png")) << "\n";
+            gp << "set title " << gp_quote(map + (success ? ": success rate" : ": average runtime (unsolved runs count their runtime)")) << "\n";
+            gp << "set ylabel " << gp_quote(success ? "solved (%)" : "runtime (s)") << "\n";
+            gp << (success ? "unset logscale y\nset yrange [0:105]\n" : "set logscale y\nset autoscale y\n");
+            gp << "plot ";
+            for (std::size_t i = 0; i < solvers.size(); ++i) {
+                gp << (i ? ", \\\n     " : "") << gp_quote(s + ".dat") << " using 1:"
+                   << (success ? 2 + 2 * i : 3 + 2 * i) << " with linespoints title " << gp_quote(solvers[i]);
+            }
+            gp << "\n";
+        }
+
+        md << "## " << map << "\n\n";
+        md << "![" << map << " success rate](" << s << "-success.png) ![" << map << " runtime](" << s
+           << "-runtime.png)\n\n";
+        md << "Solved / runs:\n\n| agents |";
+        for (const std::string& v : solvers) md << ' ' << v << " |";
+        md << "\n|---:|";
+        for (std::size_t i = 0; i < solvers.size(); ++i) md << "---:|";
+        md << "\n";
+        for (int k : ks[map]) {
+            md << "| " << k << " |";
+            for (const std::string& v : solvers) {
+                const auto it = per_solver.at(v).find(k);
+                if (it == per_solver.at(v).end()) md << " - |";
+                else md << ' ' << it->second.solved << '/' << it->second.runs << " |";
+            }
+            md << "\n";
+        }
+        md << "| total |";
+        for (const std::string& v : solvers) {
+            int solved = 0, runs = 0;
+            for (const auto& [k, c] : per_solver.at(v)) {
+                solved += c.solved;
+                runs += c.runs;
+            }
+            md << " **" << solved << "/" << runs << "** |";
+        }
+        md << "\n\n";
+
+        // Table 1 style: instances (scen, k) solved by both A and B.
+        for (const auto& [a, b] : comparisons) {
+            if (!per_solver.count(a) || !per_solver.count(b)) continue;
+            std::map<std::string, const RunRecord*> solved_a, solved_b;
+            for (const RunRecord& r : records) {
+                if (r.map != map || !r.solved()) continue;
+                const std::string inst = r.scen + "|" + std::to_string(r.k);
+                if (r.solver == a) solved_a[inst] = &r;
+                if (r.solver == b) solved_b[inst] = &r;
+            }
+            struct Acc { int cases = 0; double rt_a = 0, rt_b = 0, n_a = 0, n_b = 0; };
+            std::map<int, Acc> acc;
+            for (const auto& [inst, ra] : solved_a) {
+                const auto it = solved_b.find(inst);
+                if (it == solved_b.end()) continue;
+                Acc& x = acc[ra->k];
+                ++x.cases;
+                x.rt_a += ra->runtime_s;
+                x.rt_b += it->second->runtime_s;
+                x.n_a += static_cast<double>(ra->ct_expanded);
+                x.n_b += static_cast<double>(it->second->ct_expanded);
+            }
+            md << "### " << a << " vs " << b << " (as the paper's Table 1)\n\n";
+            md << "Instances solved by both; average runtime (s) and CT nodes expanded.\n\n";
+            md << "| Agents | Cases | " << a << " Runtime | " << a << " Nodes | " << b << " Runtime | " << b
+               << " Nodes |\n|---:|---:|---:|---:|---:|---:|\n";
+            for (int k : ks[map]) {
+                const auto it = acc.find(k);
+                if (it == acc.end()) {
+                    md << "| " << k << " | 0 | - | - | - | - |\n";
+                    continue;
+                }
+                const Acc& x = it->second;
+                md << "| " << k << " | " << x.cases << " | " << fixed(x.rt_a / x.cases, 3) << " | "
+                   << fixed(x.n_a / x.cases, 2) << " | " << fixed(x.rt_b / x.cases, 3) << " | "
+                   << fixed(x.n_b / x.cases, 2) << " |\n";
+            }
+            md << "\n";
+        }
+    }
+    write_text(options.out_dir / "plots.gp", gp.str());
+    outcome.files.push_back("plots.gp");
+
+    // Render with gnuplot, as a subprocess in out_dir.
+    if (options.gnuplot.empty()) {
+        outcome.note = "gnuplot not run (as asked): run `gnuplot plots.gp` in " + options.out_dir.string();
+    } else {
+        const std::string log = (options.out_dir / "gnuplot.log").string();
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+        const std::string dir = options.out_dir.string();
+        posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+        std::string prog = options.gnuplot, script = "plots.gp";
+        char* argv[] = {prog.data(), script.data(), nullptr};
+        pid_t pid = 0;
+        const int rc = posix_spawnp(&pid, prog.c_str(), &actions, nullptr, argv, environ);
+        posix_spawn_file_actions_destroy(&actions);
+        int status = 0;
+        if (rc == 0) waitpid(pid, &status, 0);
+        if (rc != 0 || (WIFEXITED(status) && WEXITSTATUS(status) == 127)) {
+            outcome.note = "gnuplot (" + options.gnuplot +
+                           ") is not installed: wrote the .dat files and plots.gp; install gnuplot-nox and run "
+                           "`gnuplot plots.gp` in " + dir;
+        } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            outcome.note = "gnuplot failed: see " + log;
+        } else {
+            outcome.plotted = true;
+            for (const auto& [map, unused] : by_map) {
+                outcome.files.push_back(stem(map) + "-success.png");
+                outcome.files.push_back(stem(map) + "-runtime.png");
+            }
+        }
+    }
+    if (!outcome.plotted) md << "_Plots not rendered: " << outcome.note << "._\n";
+    write_text(options.out_dir / "report.md", md.str());
+    outcome.files.insert(outcome.files.begin(), "report.md");
+    return outcome;
+}
+
+}  // namespace hocbs::bench

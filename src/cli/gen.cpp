@@ -1,0 +1,115 @@
+// `hocbs gen`: writes a generated instance as PREFIX.map + PREFIX.scen (gen/generators.hpp).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "cli/commands.hpp"
+#include "gen/generators.hpp"
+#include "io/movingai.hpp"
+
+namespace hocbs::cli {
+
+namespace {
+
+struct GenOptions {
+    gen::RandomGridParams random;
+    gen::EmptyGridParams empty;
+    gen::WarehouseParams warehouse;
+    gen::CorridorParams corridor;
+    std::uint64_t seed = 1;
+    std::string prefix;
+    bool quiet = false;
+};
+
+void common(CLI::App* sub, GenOptions& o, int& agents) {
+    sub->add_option("-k,--agents", agents, "Number of agents")->capture_default_str();
+    sub->add_option("--seed", o.seed, "Seed (same parameters and seed: same instance on every platform)")
+        ->capture_default_str();
+    sub->add_option("-o,--output", o.prefix, "Writes PREFIX.map and PREFIX.scen")->required();
+    sub->add_flag("-q,--quiet", o.quiet, "Print nothing on stdout");
+}
+
+}  // namespace
+
+Action add_gen(CLI::App& app) {
+    auto o = std::make_shared<GenOptions>();
+    CLI::App* gen = app.add_subcommand(
+        "gen", "Generate an instance (MovingAI .map + .scen): random, empty, warehouse, corridor");
+    gen->require_subcommand(1);
+
+    CLI::App* random = gen->add_subcommand(
+        "random", "Random grid with an obstacle ratio; agents only in its largest connected component");
+    random->add_option("--width", o->random.width, "Grid width")->capture_default_str();
+    random->add_option("--height", o->random.height, "Grid height")->capture_default_str();
+    random->add_option("--obstacles", o->random.obstacles, "Fraction of blocked cells, in [0, 1)")
+        ->capture_default_str();
+    common(random, *o, o->random.agents);
+
+    CLI::App* empty = gen->add_subcommand("empty", "Grid without obstacles");
+    empty->add_option("--width", o->empty.width, "Grid width")->capture_default_str();
+    empty->add_option("--height", o->empty.height, "Grid height")->capture_default_str();
+    common(empty, *o, o->empty.agents);
+
+    CLI::App* wh = gen->add_subcommand(
+        "warehouse",
+        "Warehouse: shelf blocks and aisles; agents from the left side columns to the right or back "
+        "(defaults: the 79x31 map of the CBS papers)");
+    wh->add_option("--side-columns", o->warehouse.side_columns, "Free columns on each side")->capture_default_str();
+    wh->add_option("--shelf-columns", o->warehouse.shelf_columns, "Shelf blocks per row")->capture_default_str();
+    wh->add_option("--shelf-rows", o->warehouse.shelf_rows, "Rows of shelf blocks")->capture_default_str();
+    wh->add_option("--shelf-length", o->warehouse.shelf_length, "Horizontal cells per shelf block")
+        ->capture_default_str();
+    wh->add_option("--shelf-depth", o->warehouse.shelf_depth, "Vertical cells per shelf block")
+        ->capture_default_str();
+    wh->add_option("--aisle", o->warehouse.aisle, "Aisle width")->capture_default_str();
+    common(wh, *o, o->warehouse.agents);
+
+    CLI::App* corr = gen->add_subcommand(
+        "corridor", "One-cell corridor with side pockets; agents cross it in both directions (head-on stress)");
+    corr->add_option("--length", o->corridor.length, "Corridor length")->capture_default_str();
+    corr->add_option("--pocket-every", o->corridor.pocket_every, "A pocket every this many columns")
+        ->capture_default_str();
+    corr->add_option("--pocket-depth", o->corridor.pocket_depth, "Cells per pocket")->capture_default_str();
+    corr->add_option("--end-zone", o->corridor.end_zone, "Columns at each end for starts/goals (0: length/3)")
+        ->capture_default_str();
+    common(corr, *o, o->corridor.agents);
+
+    return [o, random, empty, wh, corr] {
+        Instance inst;
+        std::string name;
+        try {
+            if (random->parsed()) {
+                inst = gen::generate_random(o->random, o->seed);
+                name = gen::instance_name(o->random, o->seed);
+            } else if (empty->parsed()) {
+                inst = gen::generate_empty(o->empty, o->seed);
+                name = gen::instance_name(o->empty, o->seed);
+            } else if (wh->parsed()) {
+                inst = gen::generate_warehouse(o->warehouse, o->seed);
+                name = gen::instance_name(o->warehouse, o->seed);
+            } else {
+                inst = gen::generate_corridor(o->corridor, o->seed);
+                name = gen::instance_name(o->corridor, o->seed);
+            }
+        } catch (const std::invalid_argument& e) {
+            std::cerr << "hocbs: gen " << e.what() << '\n';
+            return kExitBadInput;
+        }
+        const std::filesystem::path parent = std::filesystem::path(o->prefix).parent_path();
+        if (!parent.empty()) {
+            std::error_code ec;
+            std::filesystem::create_directories(parent, ec);
+        }
+        const std::string map = o->prefix + ".map";
+        const std::string scen = o->prefix + ".scen";
+        write_instance(inst, map, scen);
+        if (!o->quiet)
+            std::cout << name << ": " << inst.grid.width() << "x" << inst.grid.height() << ", "
+                      << inst.grid.num_free() << " free cells, " << inst.num_agents() << " agents -> " << map
+                      << ", " << scen << '\n';
+        return kExitOk;
+    };
+}
+
+}  // namespace hocbs::cli

@@ -1,0 +1,88 @@
+// CBSH heuristics: the vertex-cover solvers against brute force, and admissibility of
+// CG, DG and WDG at the root as a property (h(root) <= optimal SOC - root SOC, with
+// the optimum from the independent oracle).
+#include <catch2/catch.hpp>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include "audit/validation.hpp"
+#include "cbs/search_context.hpp"
+#include "heuristics/heuristic.hpp"
+#include "heuristics/vertex_cover.hpp"
+#include "properties/tiny.hpp"
+#include "support/instances.hpp"
+
+using namespace hocbs;
+
+TEST_CASE("vertex cover: exact solvers agree with brute force on random small graphs") {
+    rc::prop("minimum and minimum weighted vertex covers", [] {
+        const int n = *rc::gen::inRange(1, 8);
+        std::vector<std::pair<int, int>> edges;
+        std::vector<WeightedEdge> weighted;
+        for (int u = 0; u < n; ++u)
+            for (int v = u + 1; v < n; ++v)
+                if (*rc::gen::inRange(0, 100) < 40) {
+                    edges.emplace_back(u, v);
+                    weighted.push_back({u, v, *rc::gen::inRange(1, 4)});
+                }
+        int best = n;
+        for (int mask = 0; mask < (1 << n); ++mask) {
+            bool ok = true;
+            for (auto [u, v] : edges) ok = ok && (((mask >> u) & 1) || ((mask >> v) & 1));
+            if (ok) best = std::min(best, __builtin_popcount(mask));
+        }
+        RC_ASSERT(minimum_vertex_cover(n, edges) == best);
+        // Weighted: values 0..3 per vertex.
+        int best_w = 1 << 30;
+        std::vector<int> x(n, 0);
+        for (int code = 0; code < (1 << (2 * n)); ++code) {
+            int sum = 0;
+            for (int i = 0; i < n; ++i) sum += x[i] = (code >> (2 * i)) & 3;
+            bool ok = true;
+            for (const WeightedEdge& e : weighted) ok = ok && x[e.u] + x[e.v] >= e.weight;
+            if (ok) best_w = std::min(best_w, sum);
+        }
+        RC_ASSERT(minimum_weighted_vertex_cover(n, weighted) == best_w);
+        // The fallback for big components stays a lower bound.
+        RC_ASSERT(minimum_weighted_vertex_cover(n, weighted, 1) <= best_w);
+    });
+}
+
+TEST_CASE("heuristics: CG, DG and WDG are admissible at the root (vs the oracle)") {
+    rc::prop("h(root) <= optimal SOC - root SOC", [] {
+        const test::TinyInstance t = *test::any_tiny_instance();
+        const mapfv::OracleResult oracle = mapfv::solve_optimal(to_mapfv(t.instance));
+        RC_PRE(oracle.status == mapfv::OracleStatus::optimal);
+        const DistanceTable distances(t.instance);
+        for (const char* name : {"CG", "DG", "WDG", "CG+h", "WDG+h"}) {
+            const SolverConfig config = *config_from_name(name);
+            Limits limits;
+            Stats stats;
+            SearchContext ctx(t.instance, distances, config, limits, stats);
+            std::unique_ptr<CTNode> root = ctx.make_root({});
+            RC_ASSERT(root != nullptr);
+            HeuristicCalculator h;
+            const int value = h.compute(ctx, *root);
+            RC_ASSERT(value >= 0);
+            RC_ASSERT(root->g + value <= oracle.soc);
+        }
+    });
+}
+
+TEST_CASE("heuristics: a head-on corridor meeting has h >= 1 under CG and WDG") {
+    const Instance inst = test::bundled("corridor-pocket", 2);
+    const DistanceTable distances(inst);
+    for (const char* name : {"CG", "DG", "WDG"}) {
+        const SolverConfig config = *config_from_name(name);
+        Limits limits;
+        Stats stats;
+        SearchContext ctx(inst, distances, config, limits, stats);
+        auto root = ctx.make_root({});
+        HeuristicCalculator h;
+        const int value = h.compute(ctx, *root);
+        INFO(name);
+        CHECK(value >= 1);
+        CHECK(root->g + value <= 15);  // the optimum
+        if (std::string(name) == "WDG") CHECK(value == 3);  // the pair's optimum is exact
+    }
+}

@@ -1,0 +1,153 @@
+// Properties 1, 2, 6 and 7 of the audit: every variant in the table returns the exact
+// oracle's optimal SOC, or no plan exactly when the oracle proves the instance
+// infeasible (completeness on tiny instances, with a node limit large enough to
+// matter); every returned plan passes the independent validator with the reported
+// SOC and makespan; runs are deterministic; and the unsafe reproductions are caught.
+#include <catch2/catch.hpp>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include "audit/validation.hpp"
+#include "cbs/search.hpp"
+#include "properties/tiny.hpp"
+
+using namespace hocbs;
+
+namespace {
+
+std::vector<std::string> variants_under_test() {
+    std::vector<std::string> names = variant_names();
+    for (const std::string& n : variant_names()) {
+        const auto c = config_from_name(n);
+        if (c && c->head_on) names.push_back(n + "!full-id");
+    }
+    return names;
+}
+
+// Checks one variant against the oracle on one instance; returns "" or what is wrong.
+// With `strict`, reaching the node limit on a solvable instance is a failure
+// (completeness); otherwise it is allowed when the reported lower bound is sound.
+std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle,
+                         const std::string& variant, long long node_limit = 20000, bool strict = true) {
+    const auto config = config_from_name(variant);
+    if (!config) return "unknown variant " + variant;
+    Limits limits;
+    limits.time_s = 20;
+    limits.node_limit = oracle.status == mapfv::OracleStatus::optimal ? node_limit : 100;
+    const Result r = solve(inst, *config, limits);
+    if (oracle.status == mapfv::OracleStatus::infeasible) {
+        if (r.status == SolveStatus::kOptimal) return variant + " returned a plan for an infeasible instance";
+        return "";
+    }
+    if (r.status != SolveStatus::kOptimal) {
+        if (!strict && r.status == SolveStatus::kNodeLimit && r.lower_bound <= oracle.soc) return "";
+        return variant + " did not solve it: " + to_string(r.status) + " (lower bound " +
+               std::to_string(r.lower_bound) + ", oracle soc " + std::to_string(oracle.soc) + ")";
+    }
+    if (r.soc != oracle.soc)
+        return variant + " soc " + std::to_string(r.soc) + " != optimal " + std::to_string(oracle.soc);
+    const mapfv::Report report = validate_result(inst, r);
+    if (!report.valid()) return variant + " plan rejected: " + first_violation(report);
+    if (r.lower_bound != r.soc) return variant + " lower bound differs from soc";
+    return "";
+}
+
+mapfv::OracleResult oracle_of(const Instance& inst) {
+    mapfv::OracleOptions options;
+    options.max_expansions = 2'000'000;
+    return mapfv::solve_optimal(to_mapfv(inst), options);
+}
+
+// The optimality property for a set of variants, as a callable for rc::check.
+auto optimality_property(std::vector<std::string> variants, rc::Gen<test::TinyInstance> gen,
+                         long long node_limit = 20000, bool strict = true) {
+    return [variants, gen, node_limit, strict] {
+        const test::TinyInstance t = *gen;
+        const mapfv::OracleResult oracle = oracle_of(t.instance);
+        RC_PRE(oracle.status == mapfv::OracleStatus::optimal ||
+               oracle.status == mapfv::OracleStatus::infeasible);
+        RC_TAG(oracle.status == mapfv::OracleStatus::optimal ? "solvable" : "infeasible");
+        for (const std::string& v : variants) {
+            // Plain CBS (no conflict prioritisation) needs exponentially many nodes on
+            // corridors; it must be right when it answers, and sound when it stops.
+            const bool plain = !config_from_name(v)->prioritize_conflicts;
+            const std::string problem =
+                disagreement(t.instance, oracle, v, plain ? std::min(node_limit, 3000LL) : node_limit,
+                             strict && !plain);
+            RC_ASSERT(problem == "");
+        }
+    };
+}
+
+}  // namespace
+
+// Up to 3 agents every variant with conflict prioritisation must finish within the
+// node limit (completeness).
+TEST_CASE("properties: every variant is optimal and complete on tiny grids (vs the oracle)") {
+    rc::prop("random grids 1x2..6x6, 1-3 agents",
+             optimality_property(variants_under_test(), test::tiny_instance(3)));
+}
+
+TEST_CASE("properties: every variant is optimal and complete on corridors with pockets (vs the oracle)") {
+    rc::prop("corridors with side pockets", optimality_property(variants_under_test(), test::corridor_with_pockets()));
+}
+
+// With 4-5 agents a variant may stop at the node limit with a sound lower bound; every
+// answer it gives must be optimal and valid.
+TEST_CASE("properties: every variant is optimal on tiny grids with up to 5 agents (vs the oracle)") {
+    rc::prop("random grids 1x2..6x6, 1-5 agents",
+             optimality_property(variants_under_test(), test::tiny_instance(5), 5000, false));
+}
+
+TEST_CASE("properties: same instance, config and seed give the same plan and counts") {
+    rc::prop("determinism", [] {
+        const test::TinyInstance t = *test::any_tiny_instance();
+        const std::string variant = *rc::gen::elementOf(variants_under_test());
+        const std::uint64_t seed = *rc::gen::element<std::uint64_t>(0, 1, 12345);
+        Limits limits;
+        limits.node_limit = 200;
+        limits.time_s = 1e6;  // determinism is promised for runs the clock does not cut
+        limits.seed = seed;
+        const auto config = config_from_name(variant);
+        const Result a = solve(t.instance, *config, limits);
+        const Result b = solve(t.instance, *config, limits);
+        RC_ASSERT(a.status == b.status);
+        RC_ASSERT(a.plan == b.plan);
+        RC_ASSERT(a.stats.ct_expanded == b.stats.ct_expanded);
+        RC_ASSERT(a.stats.ct_generated == b.stats.ct_generated);
+        RC_ASSERT(a.stats.ll_expanded == b.stats.ll_expanded);
+    });
+}
+
+TEST_CASE("properties have teeth: the unsafe reproductions are caught by the optimality property") {
+    // The paper's last sentence: head-on vertex conflicts split without the
+    // additional nodes. It loses the optimum on a corridor with one pocket (7 -> 9,
+    // see proofs/README.md, graph G2), which the corridor generator finds.
+    INFO("rc::check is expected to FAIL below; its counterexample output is normal");
+    CHECK_FALSE(rc::check("no-additional-nodes is caught",
+                          optimality_property({"ICBS+h!unsafe:no-additional-nodes"},
+                                              test::corridor_with_pockets(), 2000)));
+    // A CBS split whose second child drops its constraint never resolves the conflict.
+    CHECK_FALSE(rc::check("dropped-constraint is caught",
+                          optimality_property({"CBS!unsafe:dropped-constraint"}, test::tiny_instance(3), 200)));
+}
+
+TEST_CASE("properties: the corridor instance of Coq's graph G2 (regression)") {
+    // A - B - C with a pocket S below B; a_i: A -> C, a_j: C -> A. Optimum 7.
+    Instance inst;
+    inst.grid = parse_map("type octile\nheight 2\nwidth 3\nmap\n...\n@.@\n", "g2.map");
+    inst.starts = {inst.grid.cell(0, 0), inst.grid.cell(2, 0)};
+    inst.goals = {inst.grid.cell(2, 0), inst.grid.cell(0, 0)};
+    const mapfv::OracleResult oracle = oracle_of(inst);
+    REQUIRE(oracle.status == mapfv::OracleStatus::optimal);
+    CHECK(oracle.soc == 7);
+    for (const std::string& v : variants_under_test()) {
+        INFO(v);
+        CHECK(disagreement(inst, oracle, v) == "");
+    }
+    const auto unsafe = config_from_name("ICBS+h!unsafe:no-additional-nodes");
+    const Result r = solve(inst, *unsafe, {});
+    CHECK(r.status == SolveStatus::kOptimal);
+    CHECK(r.soc == 9);  // the optimum is lost
+    CHECK(r.solver == "ICBS+h!unsafe:no-additional-nodes");
+}
