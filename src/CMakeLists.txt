@@ -53,9 +53,9 @@ add_executable(hocbs
 target_link_libraries(hocbs PRIVATE hocbs_lib CLI11::CLI11)
 
 # Installation and the CMake package (find_package(hocbs) -> hocbs::hocbs, hocbs::mapfv).
-install(TARGETS hocbs_lib hocbs EXPORT hocbsTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS hocbs_lib EXPORT hocbsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The program is installed but not exported (its name would clash with hocbs::hocbs).
+install(TARGETS hocbs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hocbs
   FILES_MATCHING PATTERN "*.hpp" PATTERN "cli" EXCLUDE)
