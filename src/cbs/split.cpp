@@ -90,35 +90,27 @@ const SplitRule& cbs_edge_rule() {
     return rule;
 }
 
-SplitBinding bind(const Conflict& c, const Path& path_ai, const Path& path_aj) {
+SplitBinding bind(const Conflict& c, Cell v_pre, Cell v_post) {
     SplitBinding b;
     b.ai = c.a1;
     b.aj = c.a2;
     b.t = c.t;
-    if (c.type == ConflictType::kVertex) {
-        b.v = c.u;
-        b.u = c.u;
-        if (c.t > 0) {
-            b.v_pre = cell_at(path_ai, c.t - 1);
-            b.v_post = cell_at(path_aj, c.t - 1);
-        }
-    } else {
-        b.u = c.u;
-        b.v = c.v;
-    }
+    b.u = c.u;
+    b.v = c.type == ConflictType::kVertex ? c.u : c.v;
+    b.v_pre = v_pre;
+    b.v_post = v_post;
     return b;
 }
 
+SplitBinding bind(const Conflict& c, const Path& path_ai, const Path& path_aj) {
+    if (c.type != ConflictType::kVertex || c.t == 0) return bind(c);
+    return bind(c, cell_at(path_ai, c.t - 1), cell_at(path_aj, c.t - 1));
+}
+
 Split split_cbs(const Conflict& conflict) {
-    SplitBinding b;
-    b.ai = conflict.a1;
-    b.aj = conflict.a2;
-    b.t = conflict.t;
-    b.u = conflict.u;
-    b.v = conflict.type == ConflictType::kVertex ? conflict.u : conflict.v;
     const SplitRule& rule =
         conflict.type == ConflictType::kVertex ? cbs_vertex_rule() : cbs_edge_rule();
-    return {&rule, instantiate(rule, b)};
+    return {&rule, instantiate(rule, bind(conflict))};
 }
 
 }  // namespace hocbs

@@ -64,7 +64,11 @@ const SplitRule& cbs_edge_rule();
 // Plain CBS split of a conflict (Coq: cbs_split_vertex_sound / cbs_split_edge_sound).
 Split split_cbs(const Conflict& conflict);
 
-// The binding of a conflict between a1 = a_i and a2 = a_j in the current plan.
+// The binding of a conflict between a1 = a_i and a2 = a_j (v = u for vertex
+// conflicts), with the given v_pre / v_post.
+SplitBinding bind(const Conflict& conflict, Cell v_pre = kNoCell, Cell v_post = kNoCell);
+// The same, with v_pre and v_post read off the current paths (a_i's and a_j's cells at
+// t-1, for vertex conflicts).
 SplitBinding bind(const Conflict& conflict, const Path& path_ai, const Path& path_aj);
 
 }  // namespace hocbs

@@ -16,17 +16,6 @@ using C = CellSymbol;
 ConstraintPattern vertex(A a, C at, int dt) { return {K::kVertex, a, at, at, dt}; }
 ConstraintPattern edge(A a, C from, C to, int dt) { return {K::kEdge, a, from, to, dt}; }
 
-SplitBinding binding(const Conflict& c, Cell v_pre, Cell v_post) {
-    SplitBinding b;
-    b.ai = c.a1;
-    b.aj = c.a2;
-    b.t = c.t;
-    b.u = c.u;
-    b.v = c.type == ConflictType::kVertex ? c.u : c.v;
-    b.v_pre = v_pre;
-    b.v_post = v_post;
-    return b;
-}
 }  // namespace
 
 // ---- Section 3.1: head-on for an agent ---------------------------------------------
@@ -180,25 +169,25 @@ const SplitRule& semi_head_on_vertex_without_additional_rule() {
 Split split_semi_head_on_edge(const Conflict& c) {
     assert(c.type == ConflictType::kEdge);
     const SplitRule& rule = semi_head_on_edge_rule();
-    return {&rule, instantiate(rule, binding(c, kNoCell, kNoCell))};
+    return {&rule, instantiate(rule, bind(c))};
 }
 
 Split split_head_on_edge(const Conflict& c) {
     assert(c.type == ConflictType::kEdge);
     const SplitRule& rule = head_on_edge_rule();
-    return {&rule, instantiate(rule, binding(c, kNoCell, kNoCell))};
+    return {&rule, instantiate(rule, bind(c))};
 }
 
 Split split_semi_head_on_vertex(const Conflict& c, Cell v_pre, Cell v_post) {
     assert(c.type == ConflictType::kVertex);
     const SplitRule& rule = semi_head_on_vertex_rule();
-    return {&rule, instantiate(rule, binding(c, v_pre, v_post))};
+    return {&rule, instantiate(rule, bind(c, v_pre, v_post))};
 }
 
 Split split_head_on_vertex(const Conflict& c, Cell v_pre, Cell v_post) {
     assert(c.type == ConflictType::kVertex);
     const SplitRule& rule = head_on_vertex_rule();
-    return {&rule, instantiate(rule, binding(c, v_pre, v_post))};
+    return {&rule, instantiate(rule, bind(c, v_pre, v_post))};
 }
 
 std::optional<Split> head_on_split(const SearchContext& ctx, const CTNode& node, const Conflict& c) {
@@ -207,7 +196,7 @@ std::optional<Split> head_on_split(const SearchContext& ctx, const CTNode& node,
     if (c.type == ConflictType::kEdge) return both ? split_head_on_edge(c) : split_semi_head_on_edge(c);
     const Cell v_pre = cell_at(node.path(c.a1), c.t - 1);
     const Cell v_post = cell_at(node.path(c.a2), c.t - 1);
-    const SplitBinding b = binding(c, v_pre, v_post);
+    const SplitBinding b = bind(c, v_pre, v_post);
     switch (ctx.config().unsafe) {
         case UnsafeSplit::kHeadOnVertexAsPrinted:
             if (both) return Split{&head_on_vertex_as_printed_rule(), instantiate(head_on_vertex_as_printed_rule(), b)};
