@@ -32,7 +32,7 @@ std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle
     const auto config = config_from_name(variant);
     if (!config) return "unknown variant " + variant;
     Limits limits;
-    limits.time_s = 20;
+    limits.time_s = 60;  // generous: under ASan a 20,000-node search can take a while
     limits.node_limit = oracle.status == mapfv::OracleStatus::optimal ? node_limit : 100;
     const Result r = solve(inst, *config, limits);
     if (oracle.status == mapfv::OracleStatus::infeasible) {
