@@ -20,6 +20,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports a false -Wrestrict on `"(" + std::to_string(x)` at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(HOCBS_WERROR)
   add_compile_options(-Werror)
 endif()
