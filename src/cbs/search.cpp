@@ -126,8 +126,7 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
         child->mdds[a] = nullptr;
         ConstraintTable fresh(inst.grid, inst.goals[a]);
         for (const Constraint& c : constraints) {
-            if (c.agent == a) fresh.add(c);
-            else if (c.kind == ConstraintKind::kLengthMax) fresh.add(Constraint::range(a, c.cell, c.t, kForever));
+            if (const std::optional<Constraint> mine = constraint_for(c, a)) fresh.add(*mine);
         }
         if (path_satisfies(parent.path(a), fresh)) continue;
         const int old_cost = path_cost(parent.path(a), inst.goals[a]);

@@ -28,12 +28,7 @@ ConstraintTable SearchContext::table_for(const CTNode& node, int agent,
                                          const std::vector<Constraint>& extra) const {
     ConstraintTable table(instance_.grid, instance_.goals[agent]);
     auto take = [&](const Constraint& c) {
-        if (c.agent == agent) {
-            table.add(c);
-        } else if (c.kind == ConstraintKind::kLengthMax) {
-            // The other agent holds its goal from c.t on: nobody else may be there.
-            table.add(Constraint::range(agent, c.cell, c.t, kForever));
-        }
+        if (const std::optional<Constraint> mine = constraint_for(c, agent)) table.add(*mine);
     };
     for (const CTNode* n = &node; n != nullptr; n = n->parent) {
         for (const Constraint& c : n->constraints) take(c);
@@ -46,9 +41,7 @@ std::vector<Constraint> SearchContext::constraints_of(const CTNode& node, int ag
     std::vector<Constraint> out;
     for (const CTNode* n = &node; n != nullptr; n = n->parent) {
         for (const Constraint& c : n->constraints) {
-            if (c.agent == agent) out.push_back(c);
-            else if (c.kind == ConstraintKind::kLengthMax)
-                out.push_back(Constraint::range(agent, c.cell, c.t, kForever));
+            if (const std::optional<Constraint> mine = constraint_for(c, agent)) out.push_back(*mine);
         }
     }
     return out;

@@ -8,6 +8,12 @@
 
 namespace hocbs {
 
+std::optional<Constraint> constraint_for(const Constraint& c, int agent) {
+    if (c.agent == agent) return c;
+    if (c.kind == ConstraintKind::kLengthMax) return Constraint::range(agent, c.cell, c.t, kForever);
+    return std::nullopt;
+}
+
 std::string describe(const Constraint& c, const Grid& grid) {
     auto cell = [&](Cell v) {
         const Point p = grid.point(v);

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -51,6 +52,11 @@ struct Constraint {
 
     bool operator==(const Constraint&) const = default;
 };
+
+// What constraint c means for `agent`: c itself when it is on that agent; for another
+// agent's length constraint "cost <= t" (it holds its goal from t on), a range
+// constraint keeping `agent` off that goal from t on; otherwise nothing.
+std::optional<Constraint> constraint_for(const Constraint& c, int agent);
 
 // "vertex(a3, (4,5), t=7)" and the like, for logs and test messages.
 std::string describe(const Constraint& c, const Grid& grid);
