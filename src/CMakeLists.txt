@@ -22,6 +22,9 @@ add_library(hocbs_lib STATIC
   cbs/search_context.cpp
   cbs/search.cpp
   reasoning/head_on.cpp
+  reasoning/rectangle.cpp
+  reasoning/corridor.cpp
+  reasoning/target.cpp
   heuristics/vertex_cover.cpp
   heuristics/heuristic.cpp
   gen/generators.cpp

@@ -17,6 +17,16 @@ const char* to_string(ConflictClass c) {
     return "?";
 }
 
+const char* to_string(ConflictKind k) {
+    switch (k) {
+        case ConflictKind::kStandard: return "standard";
+        case ConflictKind::kRectangle: return "rectangle";
+        case ConflictKind::kCorridor: return "corridor";
+        case ConflictKind::kTarget: return "target";
+    }
+    return "?";
+}
+
 std::string describe(const Conflict& c, const Grid& grid) {
     auto cell = [&](Cell v) {
         const Point p = grid.point(v);

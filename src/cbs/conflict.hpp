@@ -25,6 +25,13 @@ enum class ConflictClass : std::uint8_t {
 inline constexpr int kNumConflictClasses = 6;
 const char* to_string(ConflictClass c);
 
+// What a conflict is beyond its class: a plain vertex/edge conflict, or one the
+// symmetry-reasoning modules recognised (Li et al., AIJ 2021), which split it with
+// their own constraints. Among conflicts of equal class the reasoning kinds go first.
+enum class ConflictKind : std::uint8_t { kStandard, kRectangle, kCorridor, kTarget };
+inline constexpr int kNumConflictKinds = 4;
+const char* to_string(ConflictKind k);
+
 // <a1, a2, v, t>: both at v at t.  <a1, a2, u, v, t>: a1 moves u -> v and a2 moves
 // v -> u between t-1 and t.
 struct Conflict {
@@ -35,6 +42,7 @@ struct Conflict {
     Cell v = kNoCell;  // edge conflicts: a1's cell at t
     int t = 0;
     ConflictClass cls = ConflictClass::kUnknown;
+    ConflictKind kind = ConflictKind::kStandard;  // set by the classification
     bool head_on_for_a1 = false;  // set by the head-on identification (Section 3.1)
     bool head_on_for_a2 = false;
 

@@ -159,6 +159,7 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
     };
     auto before = [&](const Conflict& x, const Conflict& y) {
         if (prioritize && x.cls != y.cls) return x.cls > y.cls;
+        if (x.kind != y.kind) return x.kind > y.kind;  // target, corridor, rectangle, standard
         if (x.t != y.t) return x.t < y.t;
         if (seed != 0) {
             const auto kx = tie_key(x), ky = tie_key(y);

@@ -5,7 +5,10 @@
 #include <cassert>
 
 #include "cbs/classification.hpp"
+#include "reasoning/corridor.hpp"
 #include "reasoning/head_on.hpp"
+#include "reasoning/rectangle.hpp"
+#include "reasoning/target.hpp"
 
 namespace hocbs {
 
@@ -20,6 +23,16 @@ SearchContext::SearchContext(const Instance& instance, const DistanceTable& dist
 
 double SearchContext::elapsed_s() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+int SearchContext::distance_without_move(Cell from, Cell to, Cell skip_from) {
+    const auto n = static_cast<std::uint64_t>(grid().num_cells()) + 1;
+    const std::uint64_t key = (static_cast<std::uint64_t>(from) * n + static_cast<std::uint64_t>(to)) * n +
+                              static_cast<std::uint64_t>(skip_from + 1);
+    if (auto it = distance_memo_.find(key); it != distance_memo_.end()) return it->second;
+    const int d = bfs_distance_without_move(grid(), from, to, skip_from);
+    distance_memo_.emplace(key, d);
+    return d;
 }
 
 bool SearchContext::out_of_time() const { return elapsed_s() > limits_.time_s; }
@@ -105,6 +118,7 @@ void SearchContext::update_conflicts(CTNode& node, const std::vector<Conflict>& 
         if (!changed[c.a1] && !changed[c.a2]) {
             Conflict copy = c;
             copy.cls = ConflictClass::kUnknown;
+            copy.kind = ConflictKind::kStandard;
             copy.head_on_for_a1 = copy.head_on_for_a2 = false;
             node.conflicts.push_back(copy);
         }
@@ -147,7 +161,12 @@ void SearchContext::classify(CTNode& node) {
                 PhaseTimer timer(stats_.time_conflicts_s);
                 c.cls = classify_cardinality(c, mdd(node, c.a1), mdd(node, c.a2));
             }
-            if (config_.head_on) classify_head_on(*this, node, c);
+            // Target conflicts first (their split resolves every later conflict with
+            // the parked agent), then the head-on classes, then rectangles.
+            const bool target = config_.target && classify_target(*this, node, c);
+            const bool corridor = !target && config_.corridor && classify_corridor(*this, node, c);
+            if (!target && !corridor && config_.head_on) classify_head_on(*this, node, c);
+            if (!target && !corridor && config_.rectangle) classify_rectangle(*this, node, c);
             ++stats_.classified[static_cast<int>(c.cls)];
         }
     } else {

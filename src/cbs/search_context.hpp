@@ -7,6 +7,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "cbs/ct_node.hpp"
@@ -54,6 +55,9 @@ public:
     std::unique_ptr<CTNode> make_root(const std::vector<Constraint>& constraints);
     // ICBS classification by MDD singletons (and the head-on classes when on).
     void classify(CTNode& node);
+    // bfs_distance_without_move, memoised for the solve (the reasoning modules ask the
+    // same questions at many CT nodes).
+    int distance_without_move(Cell from, Cell to, Cell skip_from = kNoCell);
     bool out_of_time() const;
     double elapsed_s() const;
 
@@ -64,6 +68,7 @@ private:
     const Limits& limits_;
     Stats& stats_;
     std::chrono::steady_clock::time_point start_;
+    std::unordered_map<std::uint64_t, int> distance_memo_;
 };
 
 // Scoped accumulation of wall time into a Stats field.

@@ -80,13 +80,14 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
 }
 
 bool implemented(const SolverConfig& config) {
-    return !config.rectangle &&
-           !config.corridor && !config.target;
+    (void)config;
+    return true;
 }
 
 const std::vector<std::string>& variant_names() {
-    static const std::vector<std::string> names = {"CBS", "ICBS", "ICBS+h", "CG", "CG+h",
-                                                   "DG", "DG+h", "WDG", "WDG+h"};
+    static const std::vector<std::string> names = {
+        "CBS",  "ICBS", "ICBS+h", "ICBS+r", "ICBS+c", "ICBS+t", "CG",     "CG+h",    "CG+r",   "CG+hr",
+        "DG",   "DG+h", "WDG",    "WDG+h",  "WDG+r",  "WDG+c",  "WDG+t",  "WDG+hr",  "WDG+rct", "WDG+hrct"};
     return names;
 }
 

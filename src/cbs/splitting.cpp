@@ -1,7 +1,10 @@
 // Split dispatch.
 #include "cbs/splitting.hpp"
 
+#include "reasoning/corridor.hpp"
 #include "reasoning/head_on.hpp"
+#include "reasoning/rectangle.hpp"
+#include "reasoning/target.hpp"
 
 namespace hocbs {
 
@@ -14,6 +17,12 @@ const SplitRule& dropped_constraint_rule() {
 }
 
 Split make_split(SearchContext& ctx, CTNode& node, const Conflict& conflict) {
+    switch (conflict.kind) {
+        case ConflictKind::kTarget: return split_target(ctx, conflict);
+        case ConflictKind::kRectangle: return split_rectangle(ctx, node, conflict);
+        case ConflictKind::kCorridor: return split_corridor(ctx, node, conflict);
+        default: break;
+    }
     if (ctx.config().head_on) {
         if (std::optional<Split> split = head_on_split(ctx, node, conflict)) return *split;
     }

@@ -22,9 +22,14 @@ struct Stats {
     double time_conflicts_s = 0;   // detection and classification
     double time_heuristic_s = 0;
     double time_head_on_s = 0;     // head-on identification (condition 3 replans)
+    double time_reasoning_s = 0;   // rectangle, corridor and target detection
     // Conflicts classified, and conflicts split on, by class.
     std::array<long long, kNumConflictClasses> classified{};
     std::array<long long, kNumConflictClasses> split_on{};
+    // Conflicts the symmetry reasoning recognised, by kind (index: ConflictKind;
+    // kStandard unused). What was split on is in `splits` under the rule names
+    // "rectangle", "corridor", "target".
+    std::array<long long, kNumConflictKinds> reasoning_found{};
     // Splits by rule name ("cbs_vertex", "head_on_vertex", ...).
     std::map<std::string, long long> splits;
     long long head_on_replans = 0;   // condition (3) checks done by replanning

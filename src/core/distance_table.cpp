@@ -55,4 +55,21 @@ long long DistanceTable::sum_of_distances() const {
     return sum;
 }
 
+int bfs_distance_without_move(const Grid& grid, Cell from, Cell to, Cell skip_from) {
+    if (from == to) return 0;
+    std::vector<int> dist(static_cast<std::size_t>(grid.num_cells()), -1);
+    std::vector<Cell> queue{from};
+    dist[from] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const Cell u = queue[head];
+        for (Cell w : grid.neighbours(u)) {
+            if (dist[w] >= 0 || (u == skip_from && w == to)) continue;
+            dist[w] = dist[u] + 1;
+            if (w == to) return dist[w];
+            queue.push_back(w);
+        }
+    }
+    return DistanceTable::kUnreachable;
+}
+
 }  // namespace hocbs

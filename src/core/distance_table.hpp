@@ -39,4 +39,8 @@ private:
 // BFS distances from one cell to every cell of the grid.
 std::vector<int> bfs_distances(const Grid& grid, Cell source);
 
+// BFS distance from `from` to `to` without the move skip_from -> to (kNoCell: no move
+// excluded); DistanceTable::kUnreachable if there is no such path.
+int bfs_distance_without_move(const Grid& grid, Cell from, Cell to, Cell skip_from);
+
 }  // namespace hocbs

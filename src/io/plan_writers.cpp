@@ -23,6 +23,8 @@ nlohmann::json result_to_json(const Result& r, const Instance& instance) {
         split_on[to_string(static_cast<ConflictClass>(c))] = s.split_on[c];
     }
     split_on["unclassified"] = s.split_on[0];
+    json found = json::object();
+    for (int k = 1; k < kNumConflictKinds; ++k) found[to_string(static_cast<ConflictKind>(k))] = s.reasoning_found[k];
     json stats = {
         {"ct_expanded", s.ct_expanded},
         {"ct_generated", s.ct_generated},
@@ -35,6 +37,8 @@ nlohmann::json result_to_json(const Result& r, const Instance& instance) {
         {"time_conflicts_s", s.time_conflicts_s},
         {"time_heuristic_s", s.time_heuristic_s},
         {"time_head_on_s", s.time_head_on_s},
+        {"time_reasoning_s", s.time_reasoning_s},
+        {"reasoning_found", found},
         {"conflicts_classified", classified},
         {"conflicts_split_on", split_on},
         {"splits", s.splits},

@@ -56,7 +56,9 @@ void ConstraintTable::add(const Constraint& c) {
                 goal_blocked_until_ = std::max(goal_blocked_until_, c.t - 1);
             break;
         case ConstraintKind::kPositive:
-            positive_[c.t] = c.cell;
+            // Two positive constraints at one time on different cells: no path at all.
+            if (auto [it, fresh] = positive_.emplace(c.t, c.cell); !fresh && it->second != c.cell)
+                contradictory_ = true;
             last_time_ = std::max(last_time_, c.t);
             if (c.cell != goal_) last_positive_elsewhere_ = std::max(last_positive_elsewhere_, c.t);
             break;
@@ -121,7 +123,7 @@ bool ConstraintTable::move_allowed(Cell u, Cell v, int t) const {
 int ConstraintTable::earliest_finish() const {
     const int earliest =
         std::max({length_min_, goal_blocked_until_ + 1, last_positive_elsewhere_ + 1});
-    if (goal_blocked_until_ >= kForever || earliest > length_max_) return kForever;
+    if (contradictory_ || goal_blocked_until_ >= kForever || earliest > length_max_) return kForever;
     return earliest;
 }
 

@@ -118,7 +118,8 @@ private:
     };
     std::unordered_set<EdgeKey, EdgeKeyHash> edge_;
     std::unordered_map<int, Cell> positive_;  // time -> required cell
-    int last_positive_elsewhere_ = -1;  // last time a positive constraint is not at the goal
+    int last_positive_elsewhere_ = -1;
+    bool contradictory_ = false;  // positive constraints that no path can meet  // last time a positive constraint is not at the goal
 };
 
 }  // namespace hocbs

@@ -36,6 +36,12 @@ public:
     bool has_move(Cell u, Cell v, int t) const;
     // Successors of node (v, t) at depth t+1.
     std::vector<Cell> successors(Cell v, int t) const;
+    // True when every walk of the MDD from the start (time 0) to the goal at `cost`
+    // visits a node (v, t), t <= cost, with blocked(v, t) (walks over-approximate paths,
+    // so this never claims more than holds): constraints forbidding those nodes raise
+    // the cost. Times after `cost` (the agent waiting at its goal) are not considered.
+    template <class Blocked>
+    bool every_path_hits(Blocked blocked) const;
     // Number of MDD nodes.
     long long size() const;
 
@@ -50,5 +56,26 @@ private:
 };
 
 using MddPtr = std::shared_ptr<const Mdd>;
+
+template <class Blocked>
+bool Mdd::every_path_hits(Blocked blocked) const {
+    if (empty()) return true;
+    // Forward over the layers: which nodes are reachable without a blocked node.
+    std::vector<char> reach(levels_[0].size(), 0);
+    reach[0] = !blocked(levels_[0][0], 0);
+    for (int t = 0; t < cost_; ++t) {
+        std::vector<char> next(levels_[t + 1].size(), 0);
+        bool any = false;
+        for (std::size_t i = 0; i < levels_[t].size(); ++i) {
+            if (!reach[i]) continue;
+            for (int j : children_[t][i]) {
+                if (!next[j] && !blocked(levels_[t + 1][j], t + 1)) next[j] = 1, any = true;
+            }
+        }
+        if (!any) return true;
+        reach.swap(next);
+    }
+    return !reach[0];
+}
 
 }  // namespace hocbs

@@ -1,0 +1,56 @@
+// Corridor reasoning (Li et al., "New techniques for pairwise symmetry breaking in
+// multi-agent path finding", ICAPS 2020, and the AIJ 2021 paper), in the form hocbs
+// proves below.
+//
+// A corridor is a maximal chain x_1 .. x_m of free cells that each have exactly two
+// free neighbours; e_0 and e_{m+1} are the cells just outside its ends, L = m + 1 the
+// moves from one end to the other. A corridor conflict is a conflict inside the chain
+// (or on an edge into it) between a1 crossing from e_0 to e_{m+1} and a2 crossing the
+// other way, neither starting inside the chain.
+//
+// Lemma (hocbs). Let A_1 be the first time a1 is at e_{m+1} and A_2 the first time a2
+// is at e_0 in a pair of conflict-free paths. If both arrive through the chain, their
+// passages cannot overlap (two agents in a one-lane chain moving in opposite
+// directions meet in a vertex or swap), so A_2 >= A_1 + L + 1 or A_1 >= A_2 + L + 1.
+// An arrival not through the chain (not by the move x_m -> e_{m+1}) takes at least
+// b_1, the distance from a1's start to e_{m+1} without that move. With t_1, t_2 lower
+// bounds on A_1, A_2 (distances), every pair of conflict-free paths satisfies
+//     {range(a1, e_{m+1}, [0, min(b_1 - 1, t_2 + L)])}
+//   | {range(a2, e_0,     [0, min(b_2 - 1, t_1 + L)])}.
+// The split is used only when it excludes both current paths (so the search moves).
+// Distances ignore the CT node's constraints: lower bounds keep the split sound, at
+// the price of ranges that may be shorter than a constrained search would give.
+#pragma once
+
+#include <optional>
+
+#include "cbs/ct_node.hpp"
+#include "cbs/search_context.hpp"
+#include "cbs/split.hpp"
+
+namespace hocbs {
+
+struct Corridor {
+    int a1 = -1;  // crosses from e0 to e1 (the conflict's a1)
+    int a2 = -1;  // crosses from e1 to e0
+    Cell e0 = kNoCell;
+    Cell e1 = kNoCell;  // e_{m+1}
+    int length = 0;     // L = m + 1
+    int range1_end = 0; // a1 kept off e1 during [0, range1_end]
+    int range2_end = 0; // a2 kept off e0 during [0, range2_end]
+};
+
+// The corridor conflict behind c at `node`, or nullopt.
+std::optional<Corridor> find_corridor(SearchContext& ctx, CTNode& node, const Conflict& c);
+
+// If c is a corridor conflict, marks c.kind = kCorridor and sets its class from the
+// two children (cardinal when both raise a cost: every MDD path enters the forbidden
+// range); returns whether it did.
+bool classify_corridor(SearchContext& ctx, CTNode& node, Conflict& c);
+
+const SplitRule& corridor_rule();  // "corridor": the two range children above
+
+Split split_corridor(SearchContext& ctx, CTNode& node, const Conflict& c);
+Split split_corridor(const Corridor& corridor);
+
+}  // namespace hocbs

@@ -1,0 +1,175 @@
+// Rectangle conflicts: entrances/exits from MDD singletons, the geometric conditions,
+// the barriers and the split (see rectangle.hpp for the argument).
+#include "reasoning/rectangle.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cstdlib>
+
+namespace hocbs {
+
+namespace {
+
+struct Candidate {
+    Cell cell;
+    int t;
+};
+
+// At most this many entrances and exits per agent are tried (the earliest entrances
+// and the latest exits, which give the largest rectangles).
+constexpr std::size_t kMaxCandidates = 6;
+
+// Singletons of `mdd` on the Manhattan-optimal stretch of `path` that ends at (v, t):
+// entrances (before t, walking back while every step approaches v).
+std::vector<Candidate> entrances(const Grid& grid, const Path& path, const Mdd& mdd, Cell v, int t) {
+    std::vector<Candidate> out;
+    for (int j = t; j >= 0; --j) {
+        if (grid.manhattan(cell_at(path, j), v) != t - j) break;
+        if (mdd.singleton_at(cell_at(path, j), j)) out.push_back({cell_at(path, j), j});
+    }
+    std::reverse(out.begin(), out.end());  // earliest first
+    if (out.size() > kMaxCandidates) out.resize(kMaxCandidates);
+    return out;
+}
+
+// Exits: singletons after t on the Manhattan-optimal stretch that starts at (v, t),
+// up to the agent's arrival at its goal.
+std::vector<Candidate> exits(const Grid& grid, const Path& path, const Mdd& mdd, Cell v, int t) {
+    std::vector<Candidate> out;
+    for (int j = t; j <= mdd.cost(); ++j) {
+        if (grid.manhattan(v, cell_at(path, j)) != j - t) break;
+        if (mdd.singleton_at(cell_at(path, j), j)) out.push_back({cell_at(path, j), j});
+    }
+    std::reverse(out.begin(), out.end());  // latest first
+    if (out.size() > kMaxCandidates) out.resize(kMaxCandidates);
+    return out;
+}
+
+int sign(int x) { return (x > 0) - (x < 0); }
+
+// The rectangle of entrance/exit pairs (s1, g1) for a1 and (s2, g2) for a2, if they
+// form one.
+std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, Candidate s1, Candidate g1,
+                                        Candidate s2, Candidate g2) {
+    if (grid.manhattan(s1.cell, g1.cell) != g1.t - s1.t) return std::nullopt;
+    if (grid.manhattan(s2.cell, g2.cell) != g2.t - s2.t) return std::nullopt;
+    const Point ps1 = grid.point(s1.cell), pg1 = grid.point(g1.cell);
+    const Point ps2 = grid.point(s2.cell), pg2 = grid.point(g2.cell);
+    // A quadrant direction (sx, sy) both segments are monotone in.
+    const int dx1 = sign(pg1.x - ps1.x), dx2 = sign(pg2.x - ps2.x);
+    const int dy1 = sign(pg1.y - ps1.y), dy2 = sign(pg2.y - ps2.y);
+    if (dx1 * dx2 < 0 || dy1 * dy2 < 0) return std::nullopt;
+    const int sx = dx1 != 0 ? dx1 : (dx2 != 0 ? dx2 : 1);
+    const int sy = dy1 != 0 ? dy1 : (dy2 != 0 ? dy2 : 1);
+    // Normalised coordinates: both move toward larger x' and y'.
+    auto norm = [&](Point p) { return Point{sx * p.x, sy * p.y}; };
+    const Point S1 = norm(ps1), G1 = norm(pg1), S2 = norm(ps2), G2 = norm(pg2);
+    // In step: each reaches every cell w of the box at time c + w'.x + w'.y.
+    const int c = s1.t - S1.x - S1.y;
+    if (s2.t - S2.x - S2.y != c) return std::nullopt;
+    // Roles: h crosses the box's columns (left border to right), w its rows.
+    auto crosses = [](Point Sh, Point Gh, Point Sw, Point Gw) {
+        return Sh.x <= Sw.x && Sh.y >= Sw.y && Gh.x >= Gw.x && Gh.y <= Gw.y;
+    };
+    bool a1_horizontal;
+    if (crosses(S1, G1, S2, G2)) {
+        a1_horizontal = true;
+    } else if (crosses(S2, G2, S1, G1)) {
+        a1_horizontal = false;
+    } else {
+        return std::nullopt;
+    }
+    const Point Sh = a1_horizontal ? S1 : S2, Gh = a1_horizontal ? G1 : G2;
+    const Point Sw = a1_horizontal ? S2 : S1, Gw = a1_horizontal ? G2 : G1;
+    const Point Rs{Sw.x, Sh.y};  // the box R = [Rs, Rg] (normalised)
+    const Point Rg{Gw.x, Gh.y};
+    auto cell = [&](Point q) { return grid.cell(sx * q.x, sy * q.y); };
+    const int t_corner = c + Rg.x + Rg.y;
+    // h's barrier: the column x' = Rg.x, rows Rs.y .. Rg.y; w's: the row y' = Rg.y.
+    const int h = a1_horizontal ? a1 : a2;
+    const int w = a1_horizontal ? a2 : a1;
+    const Constraint bh = Constraint::barrier(h, cell({Rg.x, Rs.y}), cell(Rg), t_corner);
+    const Constraint bw = Constraint::barrier(w, cell({Rs.x, Rg.y}), cell(Rg), t_corner);
+    Rectangle r;
+    r.a1 = a1;
+    r.a2 = a2;
+    r.s1 = s1.cell, r.ts1 = s1.t, r.g1 = g1.cell, r.tg1 = g1.t;
+    r.s2 = s2.cell, r.ts2 = s2.t, r.g2 = g2.cell, r.tg2 = g2.t;
+    r.barrier1 = a1_horizontal ? bh : bw;
+    r.barrier2 = a1_horizontal ? bw : bh;
+    r.area = (Rg.x - Rs.x + 1) * (Rg.y - Rs.y + 1);
+    return r;
+}
+
+}  // namespace
+
+std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const Conflict& c) {
+    if (c.type != ConflictType::kVertex) return std::nullopt;
+    PhaseTimer timer(ctx.stats().time_reasoning_s);
+    const Grid& grid = ctx.grid();
+    const Mdd& m1 = ctx.mdd(node, c.a1);
+    const Mdd& m2 = ctx.mdd(node, c.a2);
+    const Path& p1 = node.path(c.a1);
+    const Path& p2 = node.path(c.a2);
+    // A rectangle needs both agents moving at the conflict (not parked at a goal).
+    if (c.t > m1.cost() || c.t > m2.cost()) return std::nullopt;
+    const auto S1 = entrances(grid, p1, m1, c.u, c.t), G1 = exits(grid, p1, m1, c.u, c.t);
+    const auto S2 = entrances(grid, p2, m2, c.u, c.t), G2 = exits(grid, p2, m2, c.u, c.t);
+    std::optional<Rectangle> best;
+    auto better = [](const Rectangle& x, const Rectangle& y) {
+        if (x.num_children() != y.num_children()) return x.num_children() < y.num_children();
+        return x.area > y.area;
+    };
+    for (const Candidate& s1 : S1)
+        for (const Candidate& g1 : G1)
+            for (const Candidate& s2 : S2)
+                for (const Candidate& g2 : G2) {
+                    std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, s1, g1, s2, g2);
+                    // A one-cell box is just the vertex conflict itself.
+                    if (r && r->area > 1 && (!best || better(*r, *best))) best = r;
+                }
+    return best;
+}
+
+bool classify_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
+    if (c.type != ConflictType::kVertex || c.cls >= ConflictClass::kSemiHeadOn) return false;
+    const std::optional<Rectangle> r = find_rectangle(ctx, node, c);
+    if (!r) return false;
+    ++ctx.stats().reasoning_found[static_cast<int>(ConflictKind::kRectangle)];
+    // A cardinal vertex conflict already splits into two children that both raise a
+    // cost; a rectangle is only better when it splits in two as well.
+    if (c.cls == ConflictClass::kCardinal && r->num_children() > 2) return false;
+    c.kind = ConflictKind::kRectangle;
+    c.cls = ConflictClass::kCardinal;
+    return true;
+}
+
+const SplitRule& rectangle_rule() {
+    static const SplitRule rule{
+        "rectangle", RuleConflict::kVertex,
+        "rectangle reasoning with MDD entrances/exits (Li et al., AAAI 2019 / AIJ 2021), "
+        "entrance-guarded: {B_1, at(a_1,s_1)} | {B_2, at(a_2,s_2)} | {not at(a_1,s_1)} | {not at(a_2,s_2)}",
+        "", true, {}};
+    return rule;
+}
+
+Split split_rectangle(const Rectangle& r) {
+    Split split{&rectangle_rule(), {}};
+    std::vector<Constraint> first{r.barrier1};
+    if (r.ts1 > 0) first.push_back(Constraint::positive(r.a1, r.s1, r.ts1));
+    std::vector<Constraint> second{r.barrier2};
+    if (r.ts2 > 0) second.push_back(Constraint::positive(r.a2, r.s2, r.ts2));
+    split.children.push_back(std::move(first));
+    split.children.push_back(std::move(second));
+    if (r.ts1 > 0) split.children.push_back({Constraint::vertex(r.a1, r.s1, r.ts1)});
+    if (r.ts2 > 0) split.children.push_back({Constraint::vertex(r.a2, r.s2, r.ts2)});
+    return split;
+}
+
+Split split_rectangle(SearchContext& ctx, CTNode& node, const Conflict& c) {
+    const std::optional<Rectangle> r = find_rectangle(ctx, node, c);
+    assert(r);
+    return split_rectangle(*r);
+}
+
+}  // namespace hocbs

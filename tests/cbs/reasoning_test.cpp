@@ -1,0 +1,264 @@
+// Symmetry reasoning on hand-made instances where it must fire: a target conflict (an
+// agent parked on the goal another must cross) and rectangle conflicts in open rooms,
+// asserting that the reasoning fired, what its split contains, and that the SOC equals
+// the independent oracle's.
+#include <catch2/catch.hpp>
+
+#include "cbs/search_context.hpp"
+#include "reasoning/corridor.hpp"
+#include "reasoning/rectangle.hpp"
+#include "reasoning/target.hpp"
+#include "support/instances.hpp"
+#include "support/validate.hpp"
+
+using namespace hocbs;
+
+namespace {
+
+struct Root {
+    DistanceTable distances;
+    SolverConfig config;
+    Limits limits;
+    Stats stats;
+    std::unique_ptr<SearchContext> ctx;
+    std::unique_ptr<CTNode> node;
+};
+
+std::unique_ptr<Root> classified_root(const Instance& inst, const std::string& variant) {
+    auto r = std::make_unique<Root>();
+    r->distances = DistanceTable(inst);
+    r->config = *config_from_name(variant);
+    r->ctx = std::make_unique<SearchContext>(inst, r->distances, r->config, r->limits, r->stats);
+    r->node = r->ctx->make_root({});
+    r->ctx->classify(*r->node);
+    return r;
+}
+
+Result solve_checked(const Instance& inst, const std::string& variant) {
+    Limits limits;
+    limits.node_limit = 20000;
+    const Result r = solve(inst, *config_from_name(variant), limits);
+    if (r.status == SolveStatus::kOptimal) {
+        const mapfv::Report report = test::validate(inst, r);
+        INFO(variant << ": " << test::first_violation(report));
+        REQUIRE(report.valid());
+    }
+    return r;
+}
+
+long long oracle_soc(const Instance& inst) {
+    const mapfv::OracleResult oracle = mapfv::solve_optimal(test::to_mapfv(inst));
+    REQUIRE(oracle.status == mapfv::OracleStatus::optimal);
+    return oracle.soc;
+}
+
+// Two agents crossing an empty room in step: a1 (0,3) -> (7,5), a2 (3,0) -> (5,7).
+// Both reach every cell of the box (3..5, 3..5) at the same time.
+Instance open_room_rectangle() {
+    return test::make_instance(std::vector<std::string>(8, "........"),
+                               {{{0, 3}, {7, 5}}, {{3, 0}, {5, 7}}});
+}
+
+}  // namespace
+
+TEST_CASE("target: an agent parked on the goal another must cross") {
+    const Instance inst = test::bundled("goal-pass", 2);
+    const auto r = classified_root(inst, "ICBS+t");
+    REQUIRE(r->node->conflicts.size() >= 1);
+    const Conflict& c = r->node->conflicts.front();
+    CHECK(c.kind == ConflictKind::kTarget);
+    CHECK(c.a2 == 0);  // agent 0 parks on (2,1) at t = 1, agent 1 comes by at t = 2
+    CHECK(c.u == inst.goals[0]);
+    const Split split = split_target(*r->ctx, c);
+    REQUIRE(split.children.size() == 2);
+    CHECK(split.children[0] == std::vector{Constraint::length_min(0, inst.goals[0], c.t)});
+    CHECK(split.children[1] == std::vector{Constraint::length_max(0, inst.goals[0], c.t)});
+
+    for (const char* v : {"ICBS+t", "WDG+t", "WDG+rct", "WDG+hrct"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == oracle_soc(inst));
+        CHECK(res.stats.reasoning_found[static_cast<int>(ConflictKind::kTarget)] > 0);
+        CHECK(res.stats.splits.count("target") == 1);
+    }
+}
+
+TEST_CASE("target: the length constraints bind the low level and every other agent") {
+    // Child 2 of the split (length(a0) <= t) keeps agent 1 off a0's goal from t on;
+    // child 1 (length(a0) > t) makes agent 0 leave its goal or arrive later.
+    const Instance inst = test::bundled("goal-pass", 2);
+    const auto r = classified_root(inst, "ICBS+t");
+    const Conflict& c = r->node->conflicts.front();
+    const Split split = split_target(*r->ctx, c);
+    const std::optional<Path> p0 = r->ctx->plan(*r->node, 0, split.children[0]);
+    REQUIRE(p0);
+    CHECK(path_cost(*p0, inst.goals[0]) > c.t);
+    // Agent 1 reaches a0's goal (2,1) at t = 2 at the earliest and cannot get past it
+    // any other way, so the second child has no path for it.
+    CHECK_FALSE(r->ctx->plan(*r->node, 1, split.children[1]));
+    // On a map with a way around, the second child routes agent 1 around the goal.
+    const Instance around = test::make_instance({"@@.@@", ".....", "....."}, {{{1, 1}, {2, 1}}, {{0, 1}, {4, 1}}});
+    const auto r2 = classified_root(around, "ICBS+t");
+    REQUIRE(!r2->node->conflicts.empty());
+    const Conflict& c2 = r2->node->conflicts.front();
+    REQUIRE(c2.kind == ConflictKind::kTarget);
+    const std::optional<Path> p1 = r2->ctx->plan(*r2->node, 1, split_target(*r2->ctx, c2).children[1]);
+    REQUIRE(p1);
+    for (int t = c2.t; t < static_cast<int>(p1->size()) + 2; ++t) CHECK(cell_at(*p1, t) != around.goals[0]);
+    CHECK(path_cost(*p1, around.goals[1]) == 6);
+}
+
+TEST_CASE("rectangle: two agents crossing an open room in step") {
+    const Instance inst = open_room_rectangle();
+    const auto r = classified_root(inst, "ICBS+r");
+    REQUIRE(!r->node->conflicts.empty());
+    bool found = false;
+    for (const Conflict& c : r->node->conflicts) {
+        if (c.kind != ConflictKind::kRectangle) continue;
+        found = true;
+        CHECK(c.cls == ConflictClass::kCardinal);
+        const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, c);
+        REQUIRE(rect);
+        // Both segments start at the agents' starts: the classic two-child split.
+        CHECK(rect->ts1 == 0);
+        CHECK(rect->ts2 == 0);
+        CHECK(rect->num_children() == 2);
+        CHECK(rect->area == 9);  // the box (3..5) x (3..5)
+        const Split split = split_rectangle(*rect);
+        REQUIRE(split.children.size() == 2);
+        // Each child forbids its agent's current path and raises its cost by one.
+        for (int child = 0; child < 2; ++child) {
+            const int agent = split.children[child].front().agent;
+            const std::optional<Path> p = r->ctx->plan(*r->node, agent, split.children[child]);
+            REQUIRE(p);
+            CHECK(path_cost(*p, inst.goals[agent]) == path_cost(r->node->path(agent), inst.goals[agent]) + 1);
+        }
+    }
+    CHECK(found);
+}
+
+TEST_CASE("rectangle: +r reaches the optimum with far fewer CT nodes in open rooms") {
+    const Instance inst = open_room_rectangle();
+    const long long opt = oracle_soc(inst);
+    CHECK(opt == 9 + 9 + 1);
+    const Result plain = solve_checked(inst, "ICBS");
+    for (const char* v : {"ICBS+r", "CG+r", "WDG+r", "WDG+hr", "WDG+hrct"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == opt);
+        CHECK(res.stats.splits.count("rectangle") == 1);
+        CHECK(res.stats.ct_expanded < plain.stats.ct_expanded);
+    }
+    REQUIRE(plain.status == SolveStatus::kOptimal);
+    CHECK(plain.soc == opt);
+}
+
+TEST_CASE("rectangle: a segment after a detour gets the entrance-guarded split") {
+    // a0 starts in a dead end open only downwards, facing away from its goal (6,0): its
+    // first step goes to (1,3), from where it crosses the room up and right in step
+    // with a1 going up from (3,6) to (4,0). The entrance (1,3) at t = 1 is a singleton
+    // of a0's MDD but not its start, so the split guards it.
+    const Instance inst = test::make_instance(
+        {"........", ".@......", "@.@.....", "........", "........", "........", "........"},
+        {{{1, 2}, {6, 0}}, {{3, 6}, {4, 0}}});
+    const auto r = classified_root(inst, "ICBS+r");
+    const Conflict* rc = nullptr;
+    for (const Conflict& c : r->node->conflicts)
+        if (c.kind == ConflictKind::kRectangle) rc = &c;
+    REQUIRE(rc != nullptr);
+    const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, *rc);
+    REQUIRE(rect);
+    const int a0 = rect->a1 == 0 ? 0 : 1;  // index of agent 0 in the rectangle
+    CHECK((a0 == 0 ? rect->s1 : rect->s2) == inst.grid.cell(1, 3));
+    CHECK((a0 == 0 ? rect->ts1 : rect->ts2) == 1);
+    CHECK((a0 == 0 ? rect->ts2 : rect->ts1) == 0);
+    CHECK(rect->num_children() == 3);
+    const Split split = split_rectangle(*rect);
+    REQUIRE(split.children.size() == 3);
+    const Constraint at = Constraint::positive(0, inst.grid.cell(1, 3), 1);
+    const Constraint not_at = Constraint::vertex(0, inst.grid.cell(1, 3), 1);
+    const auto& guarded = split.children[a0 == 0 ? 0 : 1];
+    CHECK(std::find(guarded.begin(), guarded.end(), at) != guarded.end());
+    CHECK(split.children[2] == std::vector{not_at});
+    // Every child forbids the current plan.
+    for (const auto& child : split.children) {
+        const int agent = child.front().agent;
+        ConstraintTable table(inst.grid, inst.goals[agent]);
+        for (const Constraint& c : child) table.add(c);
+        CHECK(!path_satisfies(r->node->path(agent), table));
+    }
+    const long long opt = oracle_soc(inst);
+    for (const char* v : {"ICBS+r", "WDG+r", "WDG+hrct"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == opt);
+    }
+}
+
+TEST_CASE("corridor: two agents crossing a one-cell-wide corridor in opposite directions") {
+    // Row 1, x = 2..6 is a corridor (each cell has two free neighbours) between two
+    // open 2x3 areas; a0 goes left to right, a1 right to left.
+    const Instance inst = test::make_instance({"..@@@@@..", ".........", "..@@@@@.."},
+                                              {{{0, 1}, {8, 1}}, {{8, 1}, {0, 1}}});
+    const auto r = classified_root(inst, "ICBS+c");
+    const Conflict* cc = nullptr;
+    for (const Conflict& c : r->node->conflicts)
+        if (c.kind == ConflictKind::kCorridor) cc = &c;
+    REQUIRE(cc != nullptr);
+    CHECK(cc->cls == ConflictClass::kCardinal);
+    const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, *cc);
+    REQUIRE(corridor);
+    CHECK(corridor->length == 6);  // five corridor cells, six moves end to end
+    const Cell left = inst.grid.cell(1, 1), right = inst.grid.cell(7, 1);
+    CHECK(((corridor->e0 == left && corridor->e1 == right) || (corridor->e0 == right && corridor->e1 == left)));
+    const Split split = split_corridor(*corridor);
+    REQUIRE(split.children.size() == 2);
+    for (const auto& child : split.children) {
+        REQUIRE(child.size() == 1);
+        CHECK(child[0].kind == ConstraintKind::kRange);
+        CHECK(child[0].t == 0);
+        const int agent = child[0].agent;
+        // The child forbids the current path and its agent now waits for the other to
+        // pass the whole corridor: its cost rises by at least the corridor length.
+        const std::optional<Path> p = r->ctx->plan(*r->node, agent, child);
+        REQUIRE(p);
+        CHECK(path_cost(*p, inst.goals[agent]) >= path_cost(r->node->path(agent), inst.goals[agent]) + 1);
+    }
+    const long long opt = oracle_soc(inst);
+    const Result plain = solve_checked(inst, "ICBS");
+    for (const char* v : {"ICBS+c", "WDG+c", "WDG+rct", "WDG+hrct"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == opt);
+        CHECK(res.stats.splits.count("corridor") == 1);
+        CHECK(res.stats.ct_expanded < plain.stats.ct_expanded);
+    }
+}
+
+TEST_CASE("corridor: a corridor with a way around is split only up to the detour") {
+    // The same corridor, but a route over the top (row 0 is open) lets a0 reach the far
+    // end in 11 moves without the corridor: the range on it stops before that.
+    const Instance inst = test::make_instance({".........", "..@@@@@..", ".........", "..@@@@@.."},
+                                              {{{0, 2}, {8, 2}}, {{8, 2}, {0, 2}}});
+    const auto r = classified_root(inst, "ICBS+c");
+    for (const Conflict& c : r->node->conflicts) {
+        if (c.kind != ConflictKind::kCorridor) continue;
+        const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, c);
+        REQUIRE(corridor);
+        // The bypass (0,2) (1,2) (1,1) (1,0) .. (7,0) (7,1) (7,2) takes 11 moves, so the
+        // range ends at 10, before t2 + L = 7 + 6 (and symmetrically for a1).
+        CHECK(corridor->range1_end == 10);
+        CHECK(corridor->range2_end == 10);
+    }
+    const long long opt = oracle_soc(inst);
+    for (const char* v : {"ICBS+c", "WDG+rct"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == opt);
+    }
+}
