@@ -178,7 +178,8 @@ std::vector<RunRecord> parse_results(const std::string& text, const std::string&
     }
     std::vector<RunRecord> out;
     for (std::size_t n = 1; n < records.size(); ++n) {
-        const auto& [line, f] = records[n];
+        const int line = records[n].first;  // (no structured binding: clang 14 cannot
+        const auto& f = records[n].second;   // capture one in the lambdas below)
         if (f.size() != header.size())
             throw InputError(file, line, "expected " + std::to_string(header.size()) + " fields, got " +
                                              std::to_string(f.size()));

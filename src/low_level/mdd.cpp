@@ -33,7 +33,8 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
         std::vector<State>& next = levels[t];
         children[t - 1].resize(levels[t - 1].size());
         for (std::size_t i = 0; i < levels[t - 1].size(); ++i) {
-            const auto [u, left] = levels[t - 1][i];
+            const Cell u = levels[t - 1][i].first;  // (not a structured binding: clang 14
+            const bool left = levels[t - 1][i].second;  // cannot capture those in a lambda)
             auto consider = [&](Cell v) {
                 if (dist[v] > cost - t) return;
                 if (t == cost && v != goal) return;

@@ -10,6 +10,9 @@ namespace mapfv {
 
 namespace {
 constexpr std::size_t kMaxActions = 10'000'000;  // per agent, after expansion
+// All agents together: a few bytes per line ("9999999w") must not allocate without
+// bound (found by fuzzing, fuzz/regressions/plan_tracker).
+constexpr std::size_t kMaxTotalActions = 100'000'000;
 }
 
 std::string expand_tracker_actions(std::string_view actions, const std::string& file,
@@ -314,8 +317,15 @@ Plan tracker_plan_from_strings(const std::vector<TrackerString>& strings, const 
     plan.format = PlanFormat::tracker;
     plan.flip_up_down = options.flip_up_down;
     plan.tracker_actions.reserve(strings.size());
-    for (const TrackerString& s : strings)
+    std::size_t total = 0;
+    for (const TrackerString& s : strings) {
         plan.tracker_actions.push_back(expand_tracker_actions(s.text, file, s.line));
+        total += plan.tracker_actions.back().size();
+        if (total > kMaxTotalActions)
+            throw InputError(file, s.line,
+                             "the action strings are too long together (more than " +
+                                 std::to_string(kMaxTotalActions) + " steps in all)");
+    }
     plan.paths = decode_tracker_actions(plan.tracker_actions, options.starts, options.flip_up_down);
     return plan;
 }

@@ -79,8 +79,21 @@ std::string quote_char(char c) {
 }
 
 std::string excerpt(std::string_view s, std::size_t n) {
-    if (s.size() <= n) return std::string(s);
-    return std::string(s.substr(0, n)) + "...";
+    // Control bytes (but tabs) as \xNN: a NUL would cut what() short, others would
+    // reach the terminal raw (found by fuzzing, fuzz/regressions/plan_cbsh).
+    std::string out;
+    for (const char c : s.substr(0, n)) {
+        const auto u = static_cast<unsigned char>(c);
+        if ((u < 0x20 && c != '\t') || u == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", u);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    if (s.size() > n) out += "...";
+    return out;
 }
 
 }  // namespace mapfv::detail

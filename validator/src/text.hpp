@@ -36,7 +36,8 @@ std::size_t line_of_offset(std::string_view text, std::size_t offset);
 
 /// `s` quoted for a message: 'x', or a code like '\x01' for control characters.
 std::string quote_char(char c);
-/// A prefix of s for messages: at most n characters, "..." appended when cut.
+/// A prefix of s for messages: at most n characters, "..." appended when cut, and
+/// control bytes other than tab written as \xNN.
 std::string excerpt(std::string_view s, std::size_t n = 40);
 
 }  // namespace mapfv::detail

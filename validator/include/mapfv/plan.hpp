@@ -102,7 +102,8 @@ bool same_motion(const std::vector<Path>& a, const std::vector<Path>& b);
 
 /// MAPF Tracker helpers. Expands one action string ("3r2dw" -> "rrrddw"); throws
 /// InputError (file, line) on characters other than u d l r w and digits, a count of
-/// 0 or without a letter, or an expansion over 10^8 steps.
+/// 0 or without a letter, or an expansion over 10^7 steps (a Tracker plan is also
+/// rejected when all its strings together expand to over 10^8 steps).
 std::string expand_tracker_actions(std::string_view actions, const std::string& file_name,
                                    std::size_t line);
 /// Decodes expanded action strings (one per agent) from the starts. Agents without
