@@ -36,6 +36,12 @@ add_library(hocbs_lib STATIC
   audit/validation.cpp
   audit/lemma_check.cpp
   audit/rule_spec.cpp
+  audit/tiny_generators.cpp
+  audit/shrink.cpp
+  audit/solver_audit.cpp
+  audit/claim.cpp
+  render/svg.cpp
+  convert/plan_convert.cpp
 )
 add_library(hocbs::hocbs ALIAS hocbs_lib)
 set_target_properties(hocbs_lib PROPERTIES OUTPUT_NAME hocbs EXPORT_NAME hocbs)
@@ -52,6 +58,8 @@ add_executable(hocbs
   cli/gen.cpp
   cli/bench.cpp
   cli/audit.cpp
+  cli/render.cpp
+  cli/convert.cpp
 )
 target_link_libraries(hocbs PRIVATE hocbs_lib CLI11::CLI11)
 

@@ -219,6 +219,7 @@ void HighLevel::run(const std::vector<Constraint>& root_constraints) {
         ++stats.ct_expanded;
         const Conflict conflict = choose_conflict(*node);
         const Split split = make_split(ctx_, *node, conflict);
+        if (limits.on_split) limits.on_split(*node, conflict, split);
         ++stats.split_on[static_cast<int>(conflict.cls)];
         ++stats.splits[split.rule->name];
         for (const std::vector<Constraint>& constraints : split.children) {

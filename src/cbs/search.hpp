@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -18,11 +19,19 @@ namespace hocbs {
 enum class SolveStatus : std::uint8_t { kOptimal, kTimeout, kNodeLimit, kMemoryLimit, kInfeasible };
 const char* to_string(SolveStatus s);
 
+struct CTNode;
+struct Conflict;
+struct Split;
+// Called for every split the high level makes (node, the conflict chosen, the children's
+// constraints) before the children are generated: lets audits check each split.
+using SplitObserver = std::function<void(const CTNode&, const Conflict&, const Split&)>;
+
 struct Limits {
     double time_s = 60;
     long long node_limit = std::numeric_limits<long long>::max();  // CT nodes expanded
     long long memory_mb = 8192;  // approximate memory of the CT
     std::uint64_t seed = 0;      // 0: deterministic first-found tie-breaking among equal conflicts
+    SplitObserver on_split;      // optional; not passed on to WDG's sub-searches
 };
 
 struct Result {

@@ -23,6 +23,7 @@ std::string SolverConfig::name() const {
         case UnsafeSplit::kHeadOnVertexAsPrinted: out += "!unsafe:lemma4-as-printed"; break;
         case UnsafeSplit::kVertexWithoutAdditionalNodes: out += "!unsafe:no-additional-nodes"; break;
         case UnsafeSplit::kDroppedConstraint: out += "!unsafe:dropped-constraint"; break;
+        case UnsafeSplit::kRectangleUnguarded: out += "!unsafe:rectangle-unguarded"; break;
     }
     return out;
 }
@@ -69,6 +70,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
             config.unsafe = UnsafeSplit::kHeadOnVertexAsPrinted;
         } else if (tag == "unsafe:no-additional-nodes" && config.head_on) {
             config.unsafe = UnsafeSplit::kVertexWithoutAdditionalNodes;
+        } else if (tag == "unsafe:rectangle-unguarded" && config.rectangle) {
+            config.unsafe = UnsafeSplit::kRectangleUnguarded;
         } else if (tag == "unsafe:dropped-constraint") {
             config.unsafe = UnsafeSplit::kDroppedConstraint;
         } else {
@@ -91,6 +94,8 @@ const std::vector<std::string>& variant_names() {
     return names;
 }
 
-std::string default_variant() { return variant_names().back(); }
+// The best measured on the movingai-100 suite (docs/RESULTS.md): WDG+rct solved 76 of
+// 100 where WDG solved 67 and WDG+r 68.
+std::string default_variant() { return "WDG+rct"; }
 
 }  // namespace hocbs

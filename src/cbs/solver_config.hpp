@@ -24,6 +24,7 @@ enum class UnsafeSplit : std::uint8_t {
     kHeadOnVertexAsPrinted,           // Lemma 4's C_3 exactly as printed (v_post)
     kVertexWithoutAdditionalNodes,    // the paper's last sentence: no N_i2 / N_j2
     kDroppedConstraint,               // a deliberately broken CBS split (test only)
+    kRectangleUnguarded,              // rectangle split {B_1} | {B_2} at entrances after t = 0
 };
 
 struct SolverConfig {
@@ -58,7 +59,7 @@ bool implemented(const SolverConfig& config);
 // benchmarks and the property tests iterate it).
 const std::vector<std::string>& variant_names();
 
-// The strongest variant (the default of `hocbs solve`).
+// The strongest variant measured (the default of `hocbs solve` and `hocbs render`).
 std::string default_variant();
 
 }  // namespace hocbs

@@ -1,13 +1,28 @@
 // `hocbs audit ...`: the project's checks as a tool. `audit lemmas` checks split rules
-// given as data (the paper's transcription, or the solver's own rules).
+// given as data (the paper's transcription, or the solver's own rules); `audit solver`
+// property-tests an external solver by its command line; `audit crosscheck` runs the
+// hocbs variants against the oracle; `audit claim` audits one optimality claim.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
+#include <mapfv/input_error.hpp>
 #include <nlohmann/json.hpp>
 
+#include "audit/claim.hpp"
 #include "audit/lemma_check.hpp"
 #include "audit/rule_spec.hpp"
+#include "audit/solver_audit.hpp"
+#include "audit/validation.hpp"
 #include "cli/commands.hpp"
+#include "io/input_error.hpp"
+#include "io/movingai.hpp"
 
 namespace hocbs::cli {
 
@@ -79,6 +94,382 @@ int run_lemmas(const LemmaOptions& opt) {
     return all_hold ? kExitOk : kExitFailure;
 }
 
+// ------------------------------------------------------------ audit solver / crosscheck
+
+namespace fs = std::filesystem;
+
+struct CampaignOptions {
+    std::size_t count = 100;
+    std::uint64_t seed = 1;
+    int max_agents = 5;
+    std::string max_size = "6x6";
+    double time_budget_s = 0;
+    std::string keep;
+    bool json = false;
+    bool quiet = false;
+    bool no_shrink = false;
+    int shrink_attempts = 300;
+};
+
+struct SolverAuditOptions : CampaignOptions {
+    std::string cmd;
+    std::string format = "auto";
+    std::string expect = "optimal";
+    double timeout_s = 10;
+};
+
+struct CrosscheckOptions : CampaignOptions {
+    std::string solvers;
+    long long node_limit = 20000;
+    double time_limit_s = 10;
+    bool complete = false;
+};
+
+int bad_input(const std::string& message) {
+    std::cerr << "hocbs: " << message << '\n';
+    return kExitBadInput;
+}
+
+// "WxH" -> limits; false if malformed or outside 1..6 (the oracle's range).
+bool parse_size(const std::string& text, audit::TinyLimits& limits) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) return false;
+    try {
+        std::size_t a = 0, b = 0;
+        const int w = std::stoi(text.substr(0, x), &a), h = std::stoi(text.substr(x + 1), &b);
+        if (a != x || b != text.size() - x - 1 || w < 1 || h < 1 || w > 6 || h > 6 || w * h < 2) return false;
+        limits.max_width = w;
+        limits.max_height = h;
+        limits.max_corridor_length = w == 6 ? 7 : w;  // 7x3 corridors at the default size
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+// A progress line on stderr, at most once a second (rewritten in place on a terminal,
+// one line every ten seconds otherwise).
+class ProgressLine {
+public:
+    explicit ProgressLine(bool quiet) : quiet_(quiet), tty_(::isatty(2) != 0) {}
+    void update(const audit::AuditProgress& p) {
+        if (quiet_) return;
+        const double every = tty_ ? 1.0 : 10.0;
+        if (p.elapsed_s - last_ < every) return;
+        last_ = p.elapsed_s;
+        std::ostringstream line;
+        if (p.shrinking)
+            line << "shrinking the failure: " << p.done << " attempts, " << static_cast<int>(p.elapsed_s) << " s";
+        else
+            line << p.done << "/" << p.total << " instances, " << p.passed << " passed, " << p.timeouts
+                 << " timeouts, " << static_cast<int>(p.elapsed_s) << " s";
+        if (tty_) std::cerr << "\r" << line.str() << "\033[K" << std::flush;
+        else std::cerr << line.str() << '\n';
+        shown_ = true;
+    }
+    void finish() {
+        if (shown_ && tty_) std::cerr << "\r\033[K" << std::flush;
+    }
+
+private:
+    bool quiet_, tty_;
+    bool shown_ = false;
+    double last_ = 0;
+};
+
+nlohmann::json report_json(const audit::AuditReport& r, const std::vector<fs::path>& kept) {
+    nlohmann::json j = {{"tried", r.tried},       {"passed", r.passed},   {"timeouts", r.timeouts},
+                        {"skipped", r.skipped},   {"failures", r.failures}, {"budget_exhausted", r.budget_exhausted},
+                        {"elapsed_s", r.elapsed_s}};
+    j["result"] = r.failures > 0 ? "failed" : r.timeouts > 0 ? "timeouts" : "passed";
+    if (r.counterexample) {
+        const audit::Counterexample& c = *r.counterexample;
+        nlohmann::json files = nlohmann::json::array();
+        for (const fs::path& p : kept) files.push_back(p.string());
+        j["counterexample"] = {{"solver", c.solver},
+                               {"verdict", audit::to_string(c.check.verdict)},
+                               {"message", c.check.message},
+                               {"case", c.original.index},
+                               {"seed", c.original.seed},
+                               {"kind", audit::to_string(c.original.kind)},
+                               {"first_verdict", audit::to_string(c.original_check.verdict)},
+                               {"agents", c.instance.num_agents()},
+                               {"free_cells", c.instance.grid.num_free()},
+                               {"width", c.instance.grid.width()},
+                               {"height", c.instance.grid.height()},
+                               {"shrink_attempts", c.shrink_attempts},
+                               {"map", audit::map_text(c.instance)},
+                               {"scen", audit::scen_text(c.instance, "counterexample.map")},
+                               {"kept", files}};
+    }
+    return j;
+}
+
+// Runs a campaign, prints the summary and saves the counterexample; the exit code.
+int run_campaign(const std::vector<std::pair<std::string, audit::Solver>>& solvers, audit::AuditOptions options,
+                 const CampaignOptions& opt, const std::string& stem,
+                 const std::function<std::string(const audit::Counterexample&)>& replay, bool timeouts_fail) {
+    ProgressLine progress(opt.quiet);
+    options.on_progress = [&](const audit::AuditProgress& p) { progress.update(p); };
+    const audit::AuditReport report = audit::audit_solvers(solvers, options);
+    progress.finish();
+    std::vector<fs::path> kept;
+    if (report.counterexample && !opt.keep.empty()) {
+        const audit::Counterexample& c = *report.counterexample;
+        std::string name = stem;
+        if (name.find("{solver}") != std::string::npos) {
+            std::string s;
+            for (char ch : c.solver) s += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '-';
+            name.replace(name.find("{solver}"), 8, s);
+        }
+        try {
+            kept = audit::write_counterexample(c, opt.keep, name, replay(c));
+        } catch (const std::exception& e) {
+            std::cerr << "hocbs: " << e.what() << '\n';
+            return kExitBadInput;
+        }
+    }
+    if (opt.json) {
+        std::cout << report_json(report, kept).dump(2) << '\n';
+    } else {
+        std::cout << (report.failures > 0 ? "FAILED" : report.timeouts > 0 && timeouts_fail ? "TIMEOUTS" : "PASSED")
+                  << ": " << report.describe();
+        if (report.counterexample) {
+            if (!kept.empty()) {
+                std::cout << "kept:";
+                for (const fs::path& p : kept) std::cout << ' ' << p.string();
+                std::cout << '\n';
+            } else {
+                std::cout << "(use --keep DIR to save it with the solver's plan, the validator's report and the "
+                             "optimal plan)\n";
+            }
+            std::string hint = replay(*report.counterexample);
+            const std::string where = kept.empty() ? "counterexample" : kept.front().replace_extension().string();
+            for (std::size_t at = hint.find("{prefix}"); at != std::string::npos; at = hint.find("{prefix}", at + where.size()))
+                hint.replace(at, 8, where);
+            std::cout << "replay: " << hint << '\n';
+        }
+    }
+    if (report.failures > 0) return kExitFailure;
+    if (timeouts_fail && report.timeouts > 0) return kExitLimit;
+    return kExitOk;
+}
+
+bool campaign_limits(const CampaignOptions& opt, audit::AuditOptions& out, int& rc) {
+    if (!parse_size(opt.max_size, out.limits)) {
+        rc = bad_input("--max-size: expected WxH with 1 <= W, H <= 6 and at least 2 cells, got '" + opt.max_size + "'");
+        return false;
+    }
+    out.limits.max_agents = opt.max_agents;
+    out.count = opt.count;
+    out.seed = opt.seed;
+    out.time_budget_s = opt.time_budget_s;
+    out.shrink = !opt.no_shrink;
+    out.shrink_options.max_attempts = opt.shrink_attempts;
+    return true;
+}
+
+void add_campaign_options(CLI::App* sub, CampaignOptions& opt, const std::string& keep_help) {
+    sub->add_option("--count", opt.count, "Instances to generate")->capture_default_str();
+    sub->add_option("--seed", opt.seed, "Campaign seed (case i of seed S is always the same instance)")
+        ->capture_default_str();
+    sub->add_option("--max-agents", opt.max_agents, "At most this many agents")
+        ->check(CLI::Range(1, 5))
+        ->capture_default_str();
+    sub->add_option("--max-size", opt.max_size, "Largest grid, WxH (at most 6x6)")->capture_default_str();
+    sub->add_option("--time-budget", opt.time_budget_s, "Stop starting new instances after this many seconds (0: none)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--keep", opt.keep, keep_help);
+    sub->add_option("--shrink-attempts", opt.shrink_attempts, "Solver runs spent on shrinking a failure")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    sub->add_flag("--no-shrink", opt.no_shrink, "Keep the first failing instance as generated");
+    sub->add_flag("--json", opt.json, "Machine-readable summary on stdout");
+    sub->add_flag("-q,--quiet", opt.quiet, "No progress line on stderr");
+}
+
+int run_solver_audit(const SolverAuditOptions& opt) {
+    audit::AuditOptions options;
+    int rc = 0;
+    if (!campaign_limits(opt, options, rc)) return rc;
+    const std::optional<audit::Expectation> expect = audit::parse_expectation(opt.expect);
+    if (!expect) return bad_input("--expect: expected optimal, feasible or bounded:W with W >= 1, got '" + opt.expect + "'");
+    options.expectation = *expect;
+    const std::optional<mapfv::PlanFormat> format = mapfv::plan_format_from_string(opt.format);
+    if (!format) return bad_input("--format: expected auto, json, lacam, cbsh or tracker, got '" + opt.format + "'");
+    // A fresh work directory for the runs' files, removed at the end.
+    std::string pattern = (fs::temp_directory_path() / "hocbs-audit-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) return bad_input(pattern + ": cannot create a work directory");
+    const fs::path work = pattern;
+    struct Cleanup {
+        fs::path dir;
+        ~Cleanup() {
+            std::error_code ec;
+            fs::remove_all(dir, ec);
+        }
+    } cleanup{work};
+    audit::CommandOptions co;
+    co.command_template = opt.cmd;
+    co.format = *format;
+    co.timeout_s = opt.timeout_s;
+    co.work_dir = work;
+    audit::Solver solver;
+    try {
+        solver = audit::command_solver(co);
+    } catch (const std::invalid_argument& e) {
+        return bad_input(std::string("--cmd: ") + e.what());
+    }
+    if (!opt.json)
+        std::cout << "auditing `" << opt.cmd << "`: " << opt.count << " tiny instances (seed " << opt.seed
+                  << ", up to " << opt.max_agents << " agents, grids up to " << opt.max_size << "), expect "
+                  << audit::to_string(*expect) << ", timeout " << opt.timeout_s << " s per run\n";
+    auto replay = [&](const audit::Counterexample& c) {
+        return audit::expand_command(opt.cmd, "{prefix}.map", "{prefix}.scen", c.instance.num_agents(),
+                                     "{prefix}.out.txt", opt.timeout_s);
+    };
+    return run_campaign({{"`" + opt.cmd + "`", solver}}, options, opt, "counterexample", replay, true);
+}
+
+int run_crosscheck(const CrosscheckOptions& opt) {
+    audit::AuditOptions options;
+    int rc = 0;
+    if (!campaign_limits(opt, options, rc)) return rc;
+    std::vector<std::string> names;
+    if (opt.solvers.empty()) {
+        names = variant_names();
+    } else {
+        std::stringstream in(opt.solvers);
+        for (std::string n; std::getline(in, n, ',');)
+            if (!n.empty()) names.push_back(n);
+    }
+    if (names.empty()) return bad_input("--solvers: no variant named");
+    options.expectation.complete = opt.complete;
+    Limits limits;
+    limits.node_limit = opt.node_limit;
+    limits.time_s = opt.time_limit_s;
+    std::vector<std::pair<std::string, audit::Solver>> solvers;
+    try {
+        solvers = audit::variant_solvers(names, limits);
+    } catch (const std::invalid_argument& e) {
+        std::string known;
+        for (const std::string& n : variant_names()) known += (known.empty() ? "" : ", ") + n;
+        return bad_input(std::string("--solvers: ") + e.what() + " (known: " + known + ")");
+    }
+    if (!opt.json) {
+        std::cout << "crosscheck of " << solvers.size() << " variant" << (solvers.size() == 1 ? "" : "s") << " (";
+        for (std::size_t i = 0; i < solvers.size(); ++i) std::cout << (i ? ", " : "") << solvers[i].first;
+        std::cout << ") against the exact oracle: " << opt.count << " tiny instances (seed " << opt.seed
+                  << "), node limit " << opt.node_limit << "\n";
+    }
+    auto replay = [&](const audit::Counterexample& c) {
+        return "hocbs solve -m {prefix}.map -a {prefix}.scen -k " + std::to_string(c.instance.num_agents()) +
+               " --solver '" + c.solver + "' --node-limit " + std::to_string(opt.node_limit);
+    };
+    return run_campaign(solvers, options, opt, "crosscheck-{solver}", replay, false);
+}
+
+// ------------------------------------------------------------ audit claim
+
+struct ClaimCliOptions {
+    std::string map, scen, plan, format = "auto", blocked = MapReadOptions{}.blocked, witness;
+    std::string solver = default_variant();
+    int k = 0;
+    std::optional<std::int64_t> claimed_soc;
+    double time_s = 60;
+    long long node_limit = -1;
+    bool no_oracle = false;
+    bool json = false;
+};
+
+// PLAN's directory / STEM.cheaper[-N]EXT, a name no file has.
+fs::path fresh_witness_path(const fs::path& plan) {
+    const fs::path dir = plan.parent_path();
+    for (int n = 1;; ++n) {
+        const fs::path p = dir / (plan.stem().string() + ".cheaper" + (n == 1 ? "" : "-" + std::to_string(n)) +
+                                  (plan.has_extension() ? plan.extension().string() : ".txt"));
+        if (!fs::exists(p)) return p;
+    }
+}
+
+int run_claim(const ClaimCliOptions& opt) {
+    const std::optional<mapfv::PlanFormat> format = mapfv::plan_format_from_string(opt.format);
+    if (!format) return bad_input("--format: expected auto, json, lacam, cbsh or tracker, got '" + opt.format + "'");
+    const std::optional<SolverConfig> config = config_from_name(opt.solver);
+    if (!config || !implemented(*config)) return bad_input("--solver: unknown variant '" + opt.solver + "'");
+    Instance instance = read_instance(opt.map, opt.scen, opt.k, MapReadOptions{opt.blocked});
+    mapfv::Plan plan;
+    try {
+        mapfv::ReadOptions ro;
+        ro.format = *format;
+        for (Cell c : instance.starts) ro.starts.push_back({instance.grid.point(c).x, instance.grid.point(c).y});
+        plan = mapfv::read_plan(opt.plan, ro);
+    } catch (const mapfv::InputError& e) {
+        return bad_input(e.what());
+    }
+    if (!opt.witness.empty() && fs::exists(opt.witness))
+        return bad_input(opt.witness + ": the witness file exists; it is not overwritten");
+    audit::ClaimOptions co;
+    co.claimed_soc = opt.claimed_soc;
+    co.variant = opt.solver;
+    co.limits.time_s = opt.time_s;
+    if (opt.node_limit >= 0) co.limits.node_limit = opt.node_limit;
+    co.use_oracle = !opt.no_oracle;
+    const audit::ClaimResult r = audit::audit_claim(instance, plan, co);
+    std::string witness_file;
+    if (r.witness) {
+        const fs::path out = opt.witness.empty() ? fresh_witness_path(opt.plan) : fs::path(opt.witness);
+        mapfv::WriteOptions wo;
+        wo.starts = to_mapfv(instance).starts;
+        wo.goals = to_mapfv(instance).goals;
+        wo.map_file = fs::path(opt.map).filename().string();
+        wo.solver = "hocbs-" + r.search.solver;
+        std::ofstream f(out, std::ios::binary);
+        f << mapfv::write_plan(*r.witness, plan.format == mapfv::PlanFormat::automatic ? mapfv::PlanFormat::json : plan.format, wo);
+        if (!f) return bad_input(out.string() + ": cannot write file");
+        witness_file = out.string();
+    }
+    auto opt_num = [](const std::optional<std::int64_t>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+    if (opt.json) {
+        nlohmann::json j = {{"verdict", audit::to_string(r.verdict)},
+                            {"message", r.message},
+                            {"plan_valid", r.report.valid()},
+                            {"plan_soc", opt_num(r.plan_soc)},
+                            {"claimed_soc", opt_num(r.claimed_soc)},
+                            {"optimum", opt_num(r.optimum)},
+                            {"lower_bound", r.lower_bound},
+                            {"decided_by", r.decided_by},
+                            {"solver", r.searched ? nlohmann::json(r.search.solver) : nlohmann::json(nullptr)},
+                            {"solver_status", r.searched ? nlohmann::json(to_string(r.search.status)) : nlohmann::json(nullptr)},
+                            {"oracle_status", r.oracle_run ? nlohmann::json(mapfv::to_string(r.oracle.status)) : nlohmann::json(nullptr)},
+                            {"witness", witness_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(witness_file)}};
+        if (!r.report.valid()) j["report"] = nlohmann::json::parse(mapfv::report_to_json(r.report));
+        std::cout << j.dump(2) << '\n';
+    } else {
+        std::cout << "plan: " << opt.plan << " (" << mapfv::to_string(plan.format) << "), ";
+        if (r.report.valid())
+            std::cout << "valid, SOC " << *r.report.soc << ", makespan " << r.report.makespan.value_or(-1);
+        else
+            std::cout << "INVALID: " << first_violation(r.report);
+        std::cout << '\n';
+        if (r.searched)
+            std::cout << "search: " << r.search.solver << " " << to_string(r.search.status)
+                      << (r.search.status == SolveStatus::kOptimal ? " soc=" + std::to_string(r.search.soc)
+                                                                   : " lower_bound=" + std::to_string(r.search.lower_bound))
+                      << " in " << r.search.runtime_s << " s\n";
+        if (r.oracle_run)
+            std::cout << "oracle: " << mapfv::to_string(r.oracle.status)
+                      << (r.oracle.status == mapfv::OracleStatus::optimal ? " soc=" + std::to_string(r.oracle.soc) : "")
+                      << '\n';
+        std::cout << audit::to_string(r.verdict) << ": " << r.message << '\n';
+        if (!witness_file.empty()) std::cout << "witness (a cheaper plan): " << witness_file << '\n';
+    }
+    switch (r.verdict) {
+        case audit::ClaimVerdict::kConfirmed: return kExitOk;
+        case audit::ClaimVerdict::kUndecided: return kExitLimit;
+        default: return kExitFailure;
+    }
+}
+
 }  // namespace
 
 Action add_audit(CLI::App& app) {
@@ -89,8 +480,56 @@ Action add_audit(CLI::App& app) {
     l->add_option("--spec", lemmas->spec, "Rule file (JSON, e.g. instances/lemmas/paper.json); default: the solver's own rules");
     l->add_option("--horizon", lemmas->horizon, "Path length in steps")->check(CLI::Range(2, 4))->capture_default_str();
     l->add_flag("--json", lemmas->json, "Machine-readable report");
-    return [audit, l, lemmas]() -> int {
+
+    auto so = std::make_shared<SolverAuditOptions>();
+    CLI::App* sv = audit->add_subcommand(
+        "solver", "Property-test an external MAPF solver on tiny instances against the exact oracle");
+    sv->add_option("--cmd", so->cmd,
+                   "Shell command template with {map} {scen} {k} {out} {time}, e.g. "
+                   "'./lacam -m {map} -i {scen} -N {k} -o {out} -t {time}'")
+        ->required();
+    sv->add_option("--format", so->format, "Plan format the solver writes: auto, json, lacam, cbsh, tracker")
+        ->capture_default_str();
+    sv->add_option("--expect", so->expect, "optimal, bounded:W (SOC <= W x optimum) or feasible")->capture_default_str();
+    sv->add_option("--timeout-per-run", so->timeout_s, "Seconds per run ({time}); killed a little later")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    add_campaign_options(sv, *so, "Save the shrunk counterexample here (.map, .scen, plan, report, optimal plan)");
+
+    auto cc = std::make_shared<CrosscheckOptions>();
+    cc->count = 50;
+    cc->keep = "instances/regression";
+    CLI::App* cr = audit->add_subcommand(
+        "crosscheck", "Check hocbs variants against the exact oracle on tiny instances (optimal, complete, valid)");
+    cr->add_option("--solvers", cc->solvers, "Comma-separated variants (default: every variant in the table)");
+    cr->add_option("--node-limit", cc->node_limit, "CT nodes per solve (a stop there is a timeout, not a failure)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cr->add_option("--time-limit", cc->time_limit_s, "Seconds per solve")->check(CLI::PositiveNumber)->capture_default_str();
+    cr->add_flag("--complete", cc->complete, "Completeness: a stop at the node limit on a solvable instance fails");
+    add_campaign_options(cr, *cc, "Save the shrunk counterexample here (never overwrites)");
+
+    auto cl = std::make_shared<ClaimCliOptions>();
+    CLI::App* ca = audit->add_subcommand("claim", "Audit an optimality claim: is this plan optimal for this instance?");
+    ca->add_option("-m,--map", cl->map, "MovingAI .map file")->required();
+    ca->add_option("-a,--agents", cl->scen, "MovingAI .scen file")->required();
+    ca->add_option("-k,--num-agents", cl->k, "Number of agents (the first k rows)")->required()->check(CLI::PositiveNumber);
+    ca->add_option("--plan", cl->plan, "The solver's plan (json, lacam, cbsh or tracker)")->required();
+    ca->add_option("--claimed-soc", cl->claimed_soc, "The SOC claimed optimal (default: the plan's own)");
+    ca->add_option("--format", cl->format, "Plan format: auto, json, lacam, cbsh, tracker")->capture_default_str();
+    ca->add_option("--blocked", cl->blocked, "Map characters that are obstacles")->capture_default_str();
+    ca->add_option("--solver", cl->solver, "Variant computing the optimum")->capture_default_str();
+    ca->add_option("-t,--time-limit", cl->time_s, "Time limit of the search in seconds")->capture_default_str();
+    ca->add_option("--node-limit", cl->node_limit, "Limit on CT nodes expanded");
+    ca->add_option("--witness", cl->witness, "Where to write a cheaper plan (default: PLAN.cheaper.EXT beside it)");
+    ca->add_flag("--no-oracle", cl->no_oracle, "Do not run the exact oracle");
+    ca->add_flag("--json", cl->json, "Machine-readable report");
+
+    return [audit, l, lemmas, sv, so, cr, cc, ca, cl]() -> int {
         if (l->parsed()) return run_lemmas(*lemmas);
+        if (sv->parsed()) return run_solver_audit(*so);
+        if (cr->parsed()) return run_crosscheck(*cc);
+        if (ca->parsed()) return run_claim(*cl);
         (void)audit;
         return kExitBadInput;
     };

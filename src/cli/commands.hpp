@@ -23,5 +23,7 @@ Action add_solve(CLI::App& app);
 Action add_gen(CLI::App& app);
 Action add_bench(CLI::App& app);
 Action add_audit(CLI::App& app);
+Action add_render(CLI::App& app);
+Action add_convert(CLI::App& app);
 
 }  // namespace hocbs::cli

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     remember(hocbs::cli::add_gen(app));
     remember(hocbs::cli::add_bench(app));
     remember(hocbs::cli::add_audit(app));
+    remember(hocbs::cli::add_render(app));
+    remember(hocbs::cli::add_convert(app));
 
     try {
         app.parse(argc, argv);

@@ -137,8 +137,10 @@ bool classify_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
     if (!r) return false;
     ++ctx.stats().reasoning_found[static_cast<int>(ConflictKind::kRectangle)];
     // A cardinal vertex conflict already splits into two children that both raise a
-    // cost; a rectangle is only better when it splits in two as well.
-    if (c.cls == ConflictClass::kCardinal && r->num_children() > 2) return false;
+    // cost; a rectangle is only better when it splits in two as well. (The unsafe
+    // reproduction always splits in two.)
+    const bool unguarded = ctx.config().unsafe == UnsafeSplit::kRectangleUnguarded;
+    if (c.cls == ConflictClass::kCardinal && r->num_children() > 2 && !unguarded) return false;
     c.kind = ConflictKind::kRectangle;
     c.cls = ConflictClass::kCardinal;
     return true;
@@ -166,9 +168,18 @@ Split split_rectangle(const Rectangle& r) {
     return split;
 }
 
+const SplitRule& rectangle_unguarded_rule() {
+    static const SplitRule rule{"unsafe_rectangle_unguarded", RuleConflict::kVertex,
+                                "rectangle split {B_1} | {B_2} without the entrance guard (unsafe reproduction)",
+                                "", false, {}};
+    return rule;
+}
+
 Split split_rectangle(SearchContext& ctx, CTNode& node, const Conflict& c) {
     const std::optional<Rectangle> r = find_rectangle(ctx, node, c);
     assert(r);
+    if (ctx.config().unsafe == UnsafeSplit::kRectangleUnguarded)
+        return {&rectangle_unguarded_rule(), {{r->barrier1}, {r->barrier2}}};
     return split_rectangle(*r);
 }
 

@@ -13,19 +13,24 @@
 //
 // The split. B_1 forbids a_1 the exit border of R it must cross (the column through
 // R's far corner) at the times it would be there in step, B_2 likewise for a_2 (the
-// row). The classic split {B_1} | {B_2} is sound when the segments start at the
-// agents' start cells (time 0). For later entrances it is not in general: a path
-// that does not pass s_1 at t(s_1) can reach B_1 in step from elsewhere and slip past
-// a_2 (an on-time path only keeps moving toward R's far corner from the moment it is
-// in step, so the crossing argument needs it to be at s_1 then). hocbs therefore adds
-// the entrance to the split:
+// row). The classic split {B_1} | {B_2} is proved when the segments start at the
+// agents' start cells (time 0): a path that reaches B_1 in step has moved toward R's
+// far corner at every step since time 0, so it crosses R from its left border, and
+// likewise for a_2, and two such crossings meet in a cell at the same time. For a
+// later entrance the argument needs the agent to be at s_1 at t(s_1) (being in step
+// at B_1 only implies it has been in step since some earlier time, and an agent that
+// was not at s_1 then may enter R from another side). hocbs therefore guards the
+// entrance:
 //     {B_1, a_1 at s_1 at t(s_1)} | {B_2, a_2 at s_2 at t(s_2)}
 //   | {a_1 not at s_1 at t(s_1)}  | {a_2 not at s_2 at t(s_2)}
 // (the last two only when t(s_i) > 0). Every pair of conflict-free paths satisfies a
 // child: if both pass their entrances in time, the crossing argument says one of them
 // misses its barrier. Every child raises an agent's cost (s_i and g_i are MDD
-// singletons, so every MDD path passes s_i and hits B_i), which makes the rectangle
-// cardinal.
+// singletons, so every MDD path passes s_i and hits B_i), so the rectangle is cardinal.
+// Whether the unguarded two-child split ever loses a solution is open here: the
+// reproduction "+r!unsafe:rectangle-unguarded" lets the split audit
+// (tests/properties/reasoning_splits_test.cpp) look for a counterexample; none has
+// been found so far.
 #pragma once
 
 #include <optional>
@@ -57,6 +62,9 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
 bool classify_rectangle(SearchContext& ctx, CTNode& node, Conflict& c);
 
 const SplitRule& rectangle_rule();  // "rectangle": the split described above
+// The classic two-child split applied at any entrance, without the guard: an unsafe
+// reproduction (SolverConfig::unsafe = kRectangleUnguarded), for the audit's teeth.
+const SplitRule& rectangle_unguarded_rule();
 
 // The rectangle split of a conflict that classify_rectangle marked.
 Split split_rectangle(SearchContext& ctx, CTNode& node, const Conflict& c);

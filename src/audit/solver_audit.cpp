@@ -1,0 +1,595 @@
+// The solver audit: adapters (C++ callables, hocbs variants, command lines), the
+// check of one answer against the validator and the oracle, the campaign loop with
+// shrinking, and the saved counterexample. See solver_audit.hpp.
+#include "audit/solver_audit.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <mapfv/input_error.hpp>
+
+#include "audit/validation.hpp"
+
+namespace hocbs::audit {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------- expectations
+
+std::optional<Expectation> parse_expectation(std::string_view text) {
+    if (text == "optimal") return Expectation{Expectation::Kind::kOptimal, 1.0};
+    if (text == "feasible") return Expectation{Expectation::Kind::kFeasible, 1.0};
+    constexpr std::string_view prefix = "bounded:";
+    if (text.substr(0, prefix.size()) != prefix) return std::nullopt;
+    const std::string number(text.substr(prefix.size()));
+    if (number.empty()) return std::nullopt;
+    std::size_t used = 0;
+    double w = 0;
+    try {
+        w = std::stod(number, &used);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    if (used != number.size() || !std::isfinite(w) || w < 1.0) return std::nullopt;
+    return Expectation{Expectation::Kind::kBounded, w};
+}
+
+std::string to_string(const Expectation& e) {
+    switch (e.kind) {
+        case Expectation::Kind::kOptimal: return "optimal";
+        case Expectation::Kind::kFeasible: return "feasible";
+        case Expectation::Kind::kBounded: {
+            std::ostringstream out;
+            out << "bounded:" << e.bound;
+            return out.str();
+        }
+    }
+    return "?";
+}
+
+// ---------------------------------------------------------------- adapters
+
+Answer plan_answer(const Plan& plan, const Grid& grid) {
+    Answer a;
+    a.kind = Answer::Kind::kPlan;
+    a.plan = to_mapfv(plan, grid);
+    a.plan.status = "solved";
+    return a;
+}
+
+Solver plan_solver(std::function<std::optional<Plan>(const Instance&)> solve) {
+    return [solve = std::move(solve)](const Instance& inst) {
+        const auto started = std::chrono::steady_clock::now();
+        std::optional<Plan> plan = solve(inst);
+        Answer a;
+        if (plan) a = plan_answer(*plan, inst.grid);
+        else a.detail = "the solver returned no plan";
+        a.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return a;
+    };
+}
+
+Solver variant_solver(const SolverConfig& config, const Limits& limits) {
+    return [config, limits](const Instance& inst) {
+        const Result r = solve(inst, config, limits);
+        Answer a;
+        switch (r.status) {
+            case SolveStatus::kOptimal:
+                a = plan_answer(r.plan, inst.grid);
+                a.plan.status = "optimal";
+                a.plan.soc = r.soc;
+                a.plan.makespan = r.makespan;
+                break;
+            case SolveStatus::kInfeasible:
+                a.kind = Answer::Kind::kNoPlan;
+                a.detail = "reported infeasible" + (r.reason.empty() ? std::string() : " (" + r.reason + ")");
+                break;
+            default:
+                a.kind = Answer::Kind::kLimit;
+                a.lower_bound = r.lower_bound;
+                a.detail = std::string(to_string(r.status)) + ", lower bound " + std::to_string(r.lower_bound);
+                break;
+        }
+        a.runtime_s = r.runtime_s;
+        return a;
+    };
+}
+
+// ---------------------------------------------------------------- command lines
+
+namespace {
+
+std::string shell_quote(const std::string& s) {
+    const bool plain = !s.empty() && s.find_first_not_of(
+                                         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                         "0123456789_./-+=:,@%") == std::string::npos;
+    if (plain) return s;
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string read_small_file(const fs::path& file, std::size_t limit = std::size_t{1} << 20) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return "";
+    std::string out(limit, '\0');
+    in.read(out.data(), static_cast<std::streamsize>(limit));
+    out.resize(static_cast<std::size_t>(in.gcount()));
+    return out;
+}
+
+// The last non-empty line of a file (for messages), at most 200 characters.
+std::string last_line(const fs::path& file) {
+    std::istringstream in(read_small_file(file));
+    std::string line, last;
+    while (std::getline(in, line))
+        if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+    if (!last.empty() && last.back() == '\r') last.pop_back();
+    return last.size() > 200 ? last.substr(0, 200) + "..." : last;
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error(file.string() + ": cannot write file");
+}
+
+struct ProcessOutcome {
+    bool timed_out = false;
+    bool signaled = false;
+    int code = 0;  // exit code, or the signal
+    double runtime_s = 0;
+};
+
+// Runs `command` under /bin/sh in a process group of its own, stdout and stderr to
+// the given files; kills the group at the deadline (and any leftovers at the end).
+ProcessOutcome run_shell(const std::string& command, const fs::path& out_file, const fs::path& err_file,
+                         double deadline_s) {
+    const std::string out_name = out_file.string(), err_name = err_file.string();
+    const auto started = std::chrono::steady_clock::now();
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+        ::setpgid(0, 0);
+        const int out = ::open(out_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int err = ::open(err_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int in = ::open("/dev/null", O_RDONLY);
+        if (out >= 0) ::dup2(out, 1);
+        if (err >= 0) ::dup2(err, 2);
+        if (in >= 0) ::dup2(in, 0);
+        ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    ::setpgid(pid, pid);  // also here: no race with the child's own call
+    ProcessOutcome r;
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+    int sleep_us = 500;
+    for (;;) {
+        siginfo_t info{};
+        // WNOWAIT: the child stays a zombie, so its pid (the group id) is not reused
+        // before the group has been killed.
+        const int rc = ::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT);
+        if (rc == 0 && info.si_pid == pid) break;
+        if (rc < 0 && errno != EINTR) break;
+        if (elapsed() > deadline_s) {
+            r.timed_out = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(sleep_us));
+        sleep_us = std::min(sleep_us * 2, 20000);
+    }
+    ::kill(-pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    r.runtime_s = elapsed();
+    if (WIFSIGNALED(status)) {
+        r.signaled = true;
+        r.code = WTERMSIG(status);
+    } else if (WIFEXITED(status)) {
+        r.code = WEXITSTATUS(status);
+    }
+    return r;
+}
+
+std::string signal_name(int sig) {
+    const char* name = ::strsignal(sig);
+    return "signal " + std::to_string(sig) + (name ? std::string(" (") + name + ")" : std::string());
+}
+
+bool limit_status(const std::string& s) {
+    return s == "timeout" || s == "node_limit" || s == "memory_limit" || s == "limit_reached";
+}
+bool unsolved_status(const std::string& s) {
+    return s == "unsolved" || s == "infeasible" || s == "failed" || s == "failure" || s == "no_solution" ||
+           limit_status(s);
+}
+
+}  // namespace
+
+std::string expand_command(const std::string& tmpl, const std::string& map, const std::string& scen, int k,
+                           const std::string& out, double time_s) {
+    const std::pair<std::string, std::string> subst[] = {
+        {"{map}", shell_quote(map)},
+        {"{scen}", shell_quote(scen)},
+        {"{k}", std::to_string(k)},
+        {"{out}", shell_quote(out)},
+        {"{time}", std::to_string(static_cast<long long>(std::ceil(time_s)))},
+    };
+    std::string result;
+    for (std::size_t i = 0; i < tmpl.size();) {
+        bool replaced = false;
+        for (const auto& [key, value] : subst) {
+            if (tmpl.compare(i, key.size(), key) == 0) {
+                result += value;
+                i += key.size();
+                replaced = true;
+                break;
+            }
+        }
+        if (!replaced) result += tmpl[i++];
+    }
+    return result;
+}
+
+Solver command_solver(const CommandOptions& options) {
+    for (const char* needed : {"{map}", "{scen}", "{out}"})
+        if (options.command_template.find(needed) == std::string::npos)
+            throw std::invalid_argument(std::string("the command template has no ") + needed +
+                                        " placeholder (placeholders: {map} {scen} {k} {out} {time})");
+    if (!(options.timeout_s > 0)) throw std::invalid_argument("the per-run timeout must be positive");
+    auto counter = std::make_shared<std::size_t>(0);
+    return [options, counter](const Instance& inst) {
+        fs::path dir;
+        for (;;) {
+            dir = options.work_dir / ("run-" + std::to_string(++*counter));
+            std::error_code ec;
+            if (fs::create_directory(dir, ec)) break;
+            if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
+        }
+        const fs::path map = dir / "instance.map", scen = dir / "instance.scen", out = dir / "plan.txt";
+        write_text(map, map_text(inst));
+        write_text(scen, scen_text(inst, "instance.map"));
+        const std::string command =
+            expand_command(options.command_template, map.string(), scen.string(), inst.num_agents(),
+                           out.string(), options.timeout_s);
+        const double deadline = options.timeout_s + std::max(1.0, 0.1 * options.timeout_s);
+        const ProcessOutcome p = run_shell(command, dir / "solver.stdout", dir / "solver.stderr", deadline);
+        Answer a;
+        a.runtime_s = p.runtime_s;
+        const std::string err = last_line(dir / "solver.stderr");
+        const std::string err_note = err.empty() ? "" : "; stderr: " + err;
+        a.raw_output = read_small_file(out);
+        a.output_name = "plan.txt";
+        if (p.timed_out) {
+            a.kind = Answer::Kind::kLimit;
+            a.detail = "killed at the timeout (" + std::to_string(p.runtime_s) + " s)";
+        } else if (p.signaled) {
+            a.kind = Answer::Kind::kCrash;
+            a.detail = "killed by " + signal_name(p.code) + err_note;
+        } else if (p.code > 128 && p.code < 128 + 65) {
+            a.kind = Answer::Kind::kCrash;
+            a.detail = "exit code " + std::to_string(p.code) + " (the shell's code for " +
+                       signal_name(p.code - 128) + ")" + err_note;
+        } else if (p.code == 126 || p.code == 127) {
+            a.kind = Answer::Kind::kCrash;
+            a.detail = "exit code " + std::to_string(p.code) + " (the command could not be run)" + err_note;
+        } else if (a.raw_output.find_first_not_of(" \t\r\n") == std::string::npos) {
+            a.kind = Answer::Kind::kNoPlan;
+            a.detail = "exit code " + std::to_string(p.code) + ", no plan written" + err_note;
+        } else {
+            try {
+                mapfv::ReadOptions ro;
+                ro.format = options.format;
+                for (Cell c : inst.starts) ro.starts.push_back({inst.grid.point(c).x, inst.grid.point(c).y});
+                mapfv::Plan plan = mapfv::parse_plan(a.raw_output, "plan.txt", ro);
+                const std::string status = plan.status.value_or("");
+                if (unsolved_status(status) || plan.paths.empty()) {
+                    a.kind = limit_status(status) ? Answer::Kind::kLimit : Answer::Kind::kNoPlan;
+                    a.detail = "exit code " + std::to_string(p.code) + ", plan file says " +
+                               (status.empty() ? std::string("nothing (no paths)") : "\"" + status + "\"");
+                } else {
+                    a.kind = Answer::Kind::kPlan;
+                    a.plan = std::move(plan);
+                    a.detail = "exit code " + std::to_string(p.code);
+                }
+            } catch (const mapfv::InputError& e) {
+                a.kind = Answer::Kind::kUnreadable;
+                a.detail = e.what();
+            }
+        }
+        if (!options.keep_runs) {
+            std::error_code ec;
+            fs::remove_all(dir, ec);
+        }
+        return a;
+    };
+}
+
+// ---------------------------------------------------------------- checks
+
+const char* to_string(Verdict v) {
+    switch (v) {
+        case Verdict::kPassed: return "passed";
+        case Verdict::kTimeout: return "timeout";
+        case Verdict::kSkipped: return "skipped";
+        case Verdict::kCrash: return "crash";
+        case Verdict::kUnreadable: return "garbage";
+        case Verdict::kNoPlan: return "no_plan";
+        case Verdict::kPlanForInfeasible: return "plan_for_infeasible";
+        case Verdict::kInvalid: return "invalid";
+        case Verdict::kSuboptimal: return "suboptimal";
+        case Verdict::kUnsoundBound: return "unsound_bound";
+        case Verdict::kIncomplete: return "incomplete";
+    }
+    return "?";
+}
+
+bool is_failure(Verdict v) {
+    return v != Verdict::kPassed && v != Verdict::kTimeout && v != Verdict::kSkipped;
+}
+
+mapfv::OracleResult run_oracle(const Instance& instance) {
+    mapfv::OracleOptions options;
+    options.max_joint_states = 10'000'000;
+    options.max_expansions = 2'000'000;
+    return mapfv::solve_optimal(to_mapfv(instance), options);
+}
+
+Check check_answer(const Instance& inst, Answer answer, const mapfv::OracleResult& oracle,
+                   const Expectation& expectation) {
+    Check c;
+    c.answer = std::move(answer);
+    c.oracle = oracle;
+    const Answer& a = c.answer;
+    const bool solvable = oracle.status == mapfv::OracleStatus::optimal;
+    const bool infeasible = oracle.status == mapfv::OracleStatus::infeasible;
+    const std::string opt = solvable ? std::to_string(oracle.soc) : "?";
+    auto set = [&](Verdict v, std::string message) {
+        c.verdict = v;
+        c.message = std::move(message);
+        return c;
+    };
+    switch (a.kind) {
+        case Answer::Kind::kCrash: return set(Verdict::kCrash, "crashed: " + a.detail);
+        case Answer::Kind::kUnreadable: return set(Verdict::kUnreadable, "wrote garbage instead of a plan: " + a.detail);
+        case Answer::Kind::kLimit:
+        case Answer::Kind::kNoPlan:
+            if (solvable && a.lower_bound && *a.lower_bound > oracle.soc)
+                return set(Verdict::kUnsoundBound, "claimed lower bound " + std::to_string(*a.lower_bound) +
+                                                       " is above the optimum " + opt + " (" + a.detail + ")");
+            // Without a plan for an instance that has none, stopping at a limit is fine:
+            // CBS-style solvers cannot prove infeasibility in general.
+            if (infeasible) return set(Verdict::kPassed, "no plan (" + a.detail + "), and the oracle proves there is none");
+            if (a.kind == Answer::Kind::kLimit) {
+                if (solvable && expectation.complete)
+                    return set(Verdict::kIncomplete, "stopped (" + a.detail + ") on a solvable instance, optimum " + opt);
+                return set(Verdict::kTimeout, "limit reached: " + a.detail);
+            }
+            if (solvable)
+                return set(Verdict::kNoPlan, "no plan (" + a.detail + "), but the oracle finds one with SOC " + opt);
+            return set(Verdict::kSkipped, "no plan; the oracle cannot decide: " + oracle.message);
+        case Answer::Kind::kPlan: break;
+    }
+    mapfv::CheckOptions options;
+    options.max_violations = 0;
+    options.check_plan_claims = true;
+    c.report = mapfv::check_plan(to_mapfv(inst), a.plan, options);
+    if (solvable) c.report.optimal_soc = oracle.soc;
+    const std::string violation = first_violation(c.report);
+    if (infeasible)
+        return set(Verdict::kPlanForInfeasible,
+                   "returned a plan for an instance without solution (" + oracle.message + ")" +
+                       (violation.empty() ? "" : "; the validator: " + violation));
+    if (!c.report.valid()) return set(Verdict::kInvalid, "invalid plan: " + violation);
+    const long long soc = c.report.soc.value_or(-1);
+    const std::string got = "SOC " + std::to_string(soc);
+    if (!solvable) return set(Verdict::kSkipped, "valid plan (" + got + "); the oracle cannot decide: " + oracle.message);
+    if (soc < oracle.soc)
+        return set(Verdict::kInvalid, "valid plan with " + got + " below the oracle's optimum " + opt +
+                                          " (a validator or oracle bug: please report)");
+    switch (expectation.kind) {
+        case Expectation::Kind::kOptimal:
+            if (soc != oracle.soc) return set(Verdict::kSuboptimal, got + " but the optimum is " + opt);
+            return set(Verdict::kPassed, "optimal, " + got);
+        case Expectation::Kind::kBounded:
+            if (static_cast<double>(soc) > expectation.bound * static_cast<double>(oracle.soc) + 1e-9)
+                return set(Verdict::kSuboptimal, got + " is above " + to_string(expectation).substr(8) +
+                                                     " x the optimum " + opt);
+            return set(Verdict::kPassed, got + " within the bound (optimum " + opt + ")");
+        case Expectation::Kind::kFeasible: return set(Verdict::kPassed, "valid, " + got + " (optimum " + opt + ")");
+    }
+    return c;
+}
+
+// ---------------------------------------------------------------- campaigns
+
+namespace {
+
+Answer ask(const Solver& solver, const Instance& inst) {
+    try {
+        return solver(inst);
+    } catch (const std::exception& e) {
+        Answer a;
+        a.kind = Answer::Kind::kCrash;
+        a.detail = std::string("threw an exception: ") + e.what();
+        return a;
+    } catch (...) {
+        Answer a;
+        a.kind = Answer::Kind::kCrash;
+        a.detail = "threw an exception";
+        return a;
+    }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, Solver>> variant_solvers(const std::vector<std::string>& names,
+                                                           const Limits& limits) {
+    std::vector<std::pair<std::string, Solver>> out;
+    for (const std::string& name : names) {
+        const std::optional<SolverConfig> config = config_from_name(name);
+        if (!config) throw std::invalid_argument("unknown solver variant '" + name + "'");
+        if (!implemented(*config)) throw std::invalid_argument("solver variant '" + name + "' is not implemented yet");
+        out.emplace_back(config->name(), variant_solver(*config, limits));
+    }
+    return out;
+}
+
+AuditReport audit_solver(const Solver& solver, const AuditOptions& options) {
+    return audit_solvers({{"solver", solver}}, options);
+}
+
+AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& solvers, const AuditOptions& options) {
+    const auto started = std::chrono::steady_clock::now();
+    AuditReport report;
+    AuditProgress progress;
+    progress.total = options.count;
+    auto notify = [&] {
+        progress.elapsed_s = seconds_since(started);
+        if (options.on_progress) options.on_progress(progress);
+    };
+    for (std::size_t i = 0; i < options.count; ++i) {
+        if (options.time_budget_s > 0 && seconds_since(started) > options.time_budget_s) {
+            report.budget_exhausted = true;
+            break;
+        }
+        const TinyCase tc = tiny_case(options.seed, i, options.limits);
+        const mapfv::OracleResult oracle = run_oracle(tc.instance);
+        ++report.tried;
+        for (const auto& [name, solver] : solvers) {
+            Check check = check_answer(tc.instance, ask(solver, tc.instance), oracle, options.expectation);
+            switch (check.verdict) {
+                case Verdict::kPassed: ++report.passed; break;
+                case Verdict::kTimeout: ++report.timeouts; break;
+                case Verdict::kSkipped: ++report.skipped; break;
+                default: ++report.failures; break;
+            }
+            if (!is_failure(check.verdict)) continue;
+            Counterexample ce;
+            ce.solver = name;
+            ce.original = tc;
+            ce.original_check = check;
+            ce.instance = tc.instance;
+            ce.check = check;
+            if (options.shrink) {
+                progress.shrinking = true;
+                const Verdict wanted = check.verdict;
+                const Solver& s = solver;
+                int attempts = 0;
+                const ShrinkResult sr = shrink(
+                    tc.instance,
+                    [&](const Instance& candidate) {
+                        Check cc = check_answer(candidate, ask(s, candidate), run_oracle(candidate),
+                                                options.expectation);
+                        progress.done = static_cast<std::size_t>(++attempts);
+                        notify();
+                        if (cc.verdict != wanted) return false;
+                        ce.check = std::move(cc);
+                        return true;
+                    },
+                    options.shrink_options);
+                ce.instance = sr.instance;
+                ce.shrink_attempts = sr.attempts;
+                ce.shrink_steps = sr.steps;
+            }
+            report.counterexample = std::move(ce);
+            report.elapsed_s = seconds_since(started);
+            return report;
+        }
+        progress.done = i + 1;
+        progress.passed = report.passed;
+        progress.timeouts = report.timeouts;
+        progress.skipped = report.skipped;
+        notify();
+    }
+    report.elapsed_s = seconds_since(started);
+    return report;
+}
+
+std::string AuditReport::describe() const {
+    std::ostringstream out;
+    out << tried << " instances: " << passed << " passed, " << timeouts << " timeouts, " << skipped
+        << " skipped, " << failures << " failed";
+    if (budget_exhausted) out << " (time budget spent)";
+    out << '\n';
+    if (!counterexample) return out.str();
+    const Counterexample& c = *counterexample;
+    const InstanceSize s = size_of(c.instance);
+    out << "FAILED: " << c.solver << ": " << to_string(c.check.verdict) << ": " << c.check.message << '\n'
+        << "first on case " << c.original.index << " of seed " << c.original.seed << " ("
+        << to_string(c.original.kind) << ", " << c.original.instance.num_agents()
+        << (c.original.instance.num_agents() == 1 ? " agent" : " agents") << " on "
+        << c.original.instance.grid.num_free() << " free cells); shrunk in " << c.shrink_attempts
+        << " attempts to " << s.agents << " agent" << (s.agents == 1 ? "" : "s") << " on " << s.free_cells
+        << (s.free_cells == 1 ? " free cell (" : " free cells (") << c.instance.grid.width() << "x" << c.instance.grid.height() << "):\n"
+        << "--- counterexample.map ---\n"
+        << map_text(c.instance) << "--- counterexample.scen ---\n"
+        << scen_text(c.instance, "counterexample.map");
+    return out.str();
+}
+
+std::vector<fs::path> write_counterexample(const Counterexample& c, const fs::path& dir, const std::string& stem,
+                                           const std::string& replay_hint) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": cannot create directory");
+    const std::string plan_suffix = "." + c.check.answer.output_name;
+    const std::vector<std::string> suffixes = {".map", ".scen", plan_suffix, ".report.json", ".optimal.json", ".txt"};
+    std::string prefix;
+    for (int n = 1;; ++n) {
+        prefix = n == 1 ? stem : stem + "-" + std::to_string(n);
+        bool free = true;
+        for (const std::string& s : suffixes) free = free && !fs::exists(dir / (prefix + s));
+        if (free) break;
+    }
+    std::vector<fs::path> written;
+    auto put = [&](const std::string& suffix, const std::string& text) {
+        const fs::path p = dir / (prefix + suffix);
+        write_text(p, text);
+        written.push_back(p);
+    };
+    put(".map", map_text(c.instance));
+    put(".scen", scen_text(c.instance, prefix + ".map"));
+    const Answer& a = c.check.answer;
+    if (!a.raw_output.empty()) put(plan_suffix, a.raw_output);
+    else if (a.kind == Answer::Kind::kPlan) put(plan_suffix, mapfv::write_plan(a.plan, mapfv::PlanFormat::json));
+    if (a.kind == Answer::Kind::kPlan) put(".report.json", mapfv::report_to_json(c.check.report) + "\n");
+    if (c.check.oracle.status == mapfv::OracleStatus::optimal)
+        put(".optimal.json", mapfv::write_plan(c.check.oracle.plan, mapfv::PlanFormat::json));
+    std::ostringstream txt;
+    txt << "solver: " << c.solver << "\nverdict: " << to_string(c.check.verdict) << "\nwhat: " << c.check.message
+        << "\nagents: " << c.instance.num_agents() << "\nfree cells: " << c.instance.grid.num_free()
+        << "\noracle: " << mapfv::to_string(c.check.oracle.status);
+    if (c.check.oracle.status == mapfv::OracleStatus::optimal) txt << " (optimal SOC " << c.check.oracle.soc << ")";
+    txt << "\nfound on: case " << c.original.index << " of seed " << c.original.seed << " ("
+        << to_string(c.original.kind) << "), first failure: " << to_string(c.original_check.verdict) << ": "
+        << c.original_check.message << "\nshrunk: " << c.shrink_steps << " steps in " << c.shrink_attempts
+        << " attempts\n";
+    if (!replay_hint.empty()) {
+        std::string hint = replay_hint;
+        const std::string key = "{prefix}", where = (dir / prefix).string();
+        for (std::size_t at = hint.find(key); at != std::string::npos; at = hint.find(key, at + where.size()))
+            hint.replace(at, key.size(), where);
+        txt << "replay: " << hint << '\n';
+    }
+    put(".txt", txt.str());
+    return written;
+}
+
+}  // namespace hocbs::audit

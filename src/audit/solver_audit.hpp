@@ -1,0 +1,199 @@
+// Property-testing a MAPF solver against the exact oracle (issue "property-test any
+// MAPF solver"): on generated tiny instances (tiny_generators.hpp) each answer is
+// validated by the independent validator and its cost compared with the oracle's
+// optimum; the first failure is shrunk (shrink.hpp) to a small counterexample.
+// The solver is any callable Instance -> Answer: a C++ function (plan_solver), a
+// hocbs variant (variant_solver) or a command line (command_solver, used by
+// `hocbs audit solver --cmd`). The library neither prints nor exits: progress goes
+// to a callback, the counterexample is returned (write_counterexample saves it).
+//
+//   auto report = hocbs::audit::audit_solver(hocbs::audit::plan_solver(
+//       [](const hocbs::Instance& inst) -> std::optional<hocbs::Plan> { ... }), {});
+//   INFO(report.describe());
+//   REQUIRE(report.ok());
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <mapfv/check.hpp>
+#include <mapfv/oracle.hpp>
+#include <mapfv/plan.hpp>
+
+#include "audit/shrink.hpp"
+#include "audit/tiny_generators.hpp"
+#include "cbs/search.hpp"
+#include "core/instance.hpp"
+#include "core/plan.hpp"
+
+namespace hocbs::audit {
+
+// What a solver promises: the optimal SOC, at most bound x optimum (bounded-
+// suboptimal solvers such as EECBS), or any valid plan (lacam, PIBT).
+struct Expectation {
+    enum class Kind : std::uint8_t { kOptimal, kBounded, kFeasible };
+    Kind kind = Kind::kOptimal;
+    double bound = 1.0;  // kBounded only: >= 1
+    // Completeness: stopping at a limit on a solvable instance is a failure too
+    // (`hocbs audit crosscheck --complete`, for a node limit large enough to matter).
+    bool complete = false;
+};
+// "optimal", "feasible", "bounded:W" (W >= 1); nullopt otherwise.
+std::optional<Expectation> parse_expectation(std::string_view text);
+std::string to_string(const Expectation& expectation);
+
+// What a solver answered on one instance.
+struct Answer {
+    enum class Kind : std::uint8_t {
+        kPlan,        // a plan (in `plan`)
+        kNoPlan,      // "no solution": infeasible, or gave up (detail says which)
+        kLimit,       // stopped at its time or node limit (counted as a timeout)
+        kCrash,       // died: signal, exception, unexpected exit code (detail says how)
+        kUnreadable,  // wrote something that is not a plan (detail: the parser's message)
+    };
+    Kind kind = Kind::kNoPlan;
+    // kPlan: cells as (x, y); plan.soc / plan.makespan, when set, are claims that the
+    // validator checks too.
+    mapfv::Plan plan;
+    std::optional<long long> lower_bound;  // kLimit / kNoPlan: a claimed lower bound on the optimum
+    std::string detail;
+    std::string raw_output;  // the solver's output as written (for the kept counterexample)
+    std::string output_name = "plan.txt";  // a file name for raw_output
+    double runtime_s = 0;
+};
+
+// A hocbs plan (cells of `grid`) as an answer.
+Answer plan_answer(const Plan& plan, const Grid& grid);
+
+using Solver = std::function<Answer(const Instance&)>;
+
+// A C++ solver: nullopt means "no solution"; an exception thrown is a crash.
+Solver plan_solver(std::function<std::optional<Plan>(const Instance&)> solve);
+
+// A hocbs variant run in this process with these limits: its plan carries its SOC
+// and makespan as claims; a limit keeps its lower bound as a claim.
+Solver variant_solver(const SolverConfig& config, const Limits& limits);
+
+// An external program, by a shell command template with the placeholders {map},
+// {scen}, {k}, {out} and {time} (the per-run timeout in seconds, rounded up). Each
+// run gets fresh files in a new directory under work_dir; the command runs under
+// /bin/sh in a process group of its own, killed (with anything it started) at the
+// timeout. Answers: a plan in `out` (format auto-detected unless given; a JSON or
+// lacam plan saying it is unsolved, or an empty or missing file, is "no plan");
+// killed by a signal or by the shell's 128+N codes: crash; killed at the timeout: limit.
+struct CommandOptions {
+    std::string command_template;
+    mapfv::PlanFormat format = mapfv::PlanFormat::automatic;
+    double timeout_s = 10;
+    std::filesystem::path work_dir;  // required; must exist
+    bool keep_runs = false;          // keep each run's directory (default: removed)
+};
+// Throws std::invalid_argument for a template without {map}, {scen} or {out}, or with
+// an unknown placeholder.
+Solver command_solver(const CommandOptions& options);
+// The template with its placeholders replaced (paths shell-quoted when needed).
+std::string expand_command(const std::string& command_template, const std::string& map,
+                           const std::string& scen, int k, const std::string& out, double time_s);
+
+// One checked answer.
+enum class Verdict : std::uint8_t {
+    kPassed,
+    kTimeout,            // the solver hit its limit on a solvable instance (not a failure)
+    kSkipped,            // the oracle could not decide the instance (not run)
+    kCrash,
+    kUnreadable,         // garbage instead of a plan
+    kNoPlan,             // no plan for a solvable instance
+    kPlanForInfeasible,  // a plan for an instance without solution
+    kInvalid,            // the validator rejects the plan (or its claimed costs)
+    kSuboptimal,         // valid, but costlier than promised
+    kUnsoundBound,       // a claimed lower bound above the optimum
+    kIncomplete,         // a limit on a solvable instance, with Expectation::complete
+};
+// "passed", "timeout", "skipped", "crash", "garbage", "no_plan",
+// "plan_for_infeasible", "invalid", "suboptimal", "unsound_bound", "incomplete".
+const char* to_string(Verdict verdict);
+bool is_failure(Verdict verdict);
+
+struct Check {
+    Verdict verdict = Verdict::kSkipped;
+    std::string message;          // one line: what is wrong (or what passed)
+    Answer answer;
+    mapfv::Report report;         // the validator's report (kPlan answers)
+    mapfv::OracleResult oracle;
+};
+
+// The oracle with the limits used on tiny instances.
+mapfv::OracleResult run_oracle(const Instance& instance);
+
+// Judges an answer against the oracle's result for the same instance.
+Check check_answer(const Instance& instance, Answer answer, const mapfv::OracleResult& oracle,
+                   const Expectation& expectation);
+
+struct AuditProgress {
+    std::size_t done = 0, total = 0, passed = 0, timeouts = 0, skipped = 0, failures = 0;
+    double elapsed_s = 0;
+    bool shrinking = false;  // the run is shrinking a failure (done = shrink attempts)
+};
+
+struct AuditOptions {
+    std::size_t count = 100;  // instances
+    std::uint64_t seed = 1;
+    TinyLimits limits;
+    Expectation expectation;
+    double time_budget_s = 0;  // 0: none; when spent, no new instance is started
+    bool shrink = true;
+    ShrinkOptions shrink_options;
+    std::function<void(const AuditProgress&)> on_progress;  // after each instance / shrink attempt
+};
+
+struct Counterexample {
+    std::string solver;  // which solver failed (the name given to audit_solvers)
+    TinyCase original;   // the generated instance that failed first
+    Check original_check;
+    Instance instance;   // the shrunk instance (== original.instance without shrinking)
+    Check check;         // the failure on `instance`
+    int shrink_attempts = 0;
+    int shrink_steps = 0;
+};
+
+struct AuditReport {
+    std::size_t tried = 0, passed = 0, timeouts = 0, skipped = 0, failures = 0;
+    bool budget_exhausted = false;  // stopped by the time budget before `count`
+    double elapsed_s = 0;
+    std::optional<Counterexample> counterexample;  // the first failure (the run stops there)
+
+    bool ok() const { return failures == 0; }
+    // A few lines: the summary, and the counterexample as .map + .scen text.
+    std::string describe() const;
+};
+
+// Runs options.count instances (stopping at the first failure) through the solver.
+AuditReport audit_solver(const Solver& solver, const AuditOptions& options);
+
+// Several solvers on the same instances (one oracle run each); a timeout or skip
+// counts per (instance, solver). Stops at the first failure of any of them.
+AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& solvers,
+                          const AuditOptions& options);
+
+// The named hocbs variants (config_from_name) as solvers for audit_solvers (`hocbs
+// audit crosscheck`); throws std::invalid_argument for an unknown or unimplemented name.
+std::vector<std::pair<std::string, Solver>> variant_solvers(const std::vector<std::string>& names,
+                                                           const Limits& limits);
+
+// Saves a counterexample in `dir` (created if missing) as PREFIX.map, PREFIX.scen,
+// the solver's output PREFIX.<output_name>, the validator's report PREFIX.report.json,
+// the oracle's optimal plan PREFIX.optimal.json and PREFIX.txt (what failed, how to
+// replay it; "{prefix}" in replay_hint becomes DIR/PREFIX). Never overwrites: PREFIX is `stem`, or `stem-2`, `stem-3`, ... when a
+// file of that name exists. Returns the written paths (the .map first). Throws
+// std::runtime_error when a file cannot be written.
+std::vector<std::filesystem::path> write_counterexample(const Counterexample& c,
+                                                        const std::filesystem::path& dir,
+                                                        const std::string& stem,
+                                                        const std::string& replay_hint = "");
+
+}  // namespace hocbs::audit

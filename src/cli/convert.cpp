@@ -1,0 +1,87 @@
+// `hocbs convert`: a plan from one format to another (json, lacam, cbsh, tracker),
+// losslessly in the motion; the instance supplies starts/goals where a format lacks them.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "convert/plan_convert.hpp"
+#include "io/input_error.hpp"
+#include "io/movingai.hpp"
+
+namespace hocbs::cli {
+
+namespace {
+struct ConvertOptions {
+    std::string plan;
+    std::string from = "auto";
+    std::string to;
+    std::string map;
+    std::string scen;
+    int k = 0;
+    std::string blocked = MapReadOptions{}.blocked;
+    bool flip_up_down = false;
+    std::string output;
+};
+
+bool same_file(const std::string& a, const std::string& b) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+}  // namespace
+
+Action add_convert(CLI::App& app) {
+    auto opt = std::make_shared<ConvertOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "convert", "Convert a plan between formats (json, lacam, cbsh, tracker)");
+    sub->add_option("plan", opt->plan, "Plan file")->required();
+    sub->add_option("--from", opt->from, "Input format: auto, json, lacam, cbsh, tracker")
+        ->check(CLI::IsMember({"auto", "json", "lacam", "cbsh", "tracker"}))
+        ->capture_default_str();
+    sub->add_option("--to", opt->to, "Output format: json, lacam, cbsh, tracker")
+        ->required()
+        ->check(CLI::IsMember({"json", "lacam", "cbsh", "tracker"}));
+    CLI::Option* map = sub->add_option("-m,--map", opt->map, "MovingAI .map file (the instance)");
+    CLI::Option* scen = sub->add_option("-a,--agents", opt->scen, "MovingAI .scen file");
+    CLI::Option* k = sub->add_option("-k,--num-agents", opt->k, "Number of agents")
+                         ->check(CLI::PositiveNumber);
+    map->needs(scen)->needs(k);
+    scen->needs(map);
+    k->needs(map);
+    sub->add_option("--blocked", opt->blocked, "Map characters that are obstacles")
+        ->capture_default_str();
+    sub->add_flag("--flip-up-down", opt->flip_up_down,
+                  "MAPF Tracker side: 'u' is y+1 and 'd' is y-1");
+    sub->add_option("-o,--output", opt->output, "Output file (default: standard output)");
+    return [opt] {
+        if (!opt->output.empty())
+            for (const std::string& in : {opt->plan, opt->map, opt->scen})
+                if (!in.empty() && same_file(opt->output, in))
+                    throw InputError(opt->output, 0, "refusing to overwrite the input file " + in +
+                                                         " (choose another -o)");
+        std::optional<Instance> instance;
+        if (!opt->map.empty())
+            instance = read_instance(opt->map, opt->scen, opt->k, MapReadOptions{opt->blocked});
+        const PlanIoOptions io{instance ? &*instance : nullptr, opt->flip_up_down};
+        const mapfv::Plan plan =
+            read_plan_file(opt->plan, *mapfv::plan_format_from_string(opt->from), io);
+        const std::string text =
+            write_plan_text(plan, *mapfv::plan_format_from_string(opt->to), opt->plan, io);
+        if (opt->output.empty()) {
+            std::cout << text;
+            return kExitOk;
+        }
+        std::ofstream out(opt->output, std::ios::binary);
+        if (!out || !out.write(text.data(), static_cast<std::streamsize>(text.size())))
+            throw InputError(opt->output, 0, "cannot write file");
+        std::cout << "wrote " << opt->output << " (" << opt->to << ", "
+                  << plan.paths.size() << " paths, from " << mapfv::to_string(plan.format)
+                  << ")\n";
+        return kExitOk;
+    };
+}
+
+}  // namespace hocbs::cli

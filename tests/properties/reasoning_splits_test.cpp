@@ -1,0 +1,200 @@
+// Property 4 for every split the solver actually makes (plain CBS, the head-on splits,
+// target, corridor and rectangle reasoning): on tiny instances, every split observed
+// during a search is checked by enumeration up to a horizon: every pair of
+// conflict-free paths of the two agents (each from its start to its goal, staying
+// there) satisfies at least one child's constraints, and every child excludes the
+// node's current pair of paths. The split rules of the reasoning modules are not
+// constraint patterns (barriers, ranges, lengths), so this checks them where
+// split_lemmas_test.cpp cannot; the unsafe rectangle reproduction shows the check
+// has teeth.
+#include <catch2/catch.hpp>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include <map>
+
+#include "cbs/ct_node.hpp"
+#include "cbs/search.hpp"
+#include "cbs/split.hpp"
+#include "core/distance_table.hpp"
+#include "properties/tiny.hpp"
+
+using namespace hocbs;
+
+namespace {
+
+// Every path of length horizon + 1 from start that is at goal at `horizon` (so every
+// path of cost <= horizon, padded with waits), or nothing if there are more than `cap`.
+std::optional<std::vector<Path>> all_paths(const Grid& grid, Cell start, Cell goal, int horizon,
+                                           std::size_t cap) {
+    const std::vector<int> dist = bfs_distances(grid, goal);
+    std::vector<Path> out;
+    Path cur{start};
+    bool overflow = false;
+    auto dfs = [&](auto&& self) -> void {
+        if (overflow) return;
+        const int t = static_cast<int>(cur.size()) - 1;
+        const Cell at = cur.back();
+        if (dist[at] > horizon - t) return;
+        if (t == horizon) {
+            out.push_back(cur);
+            if (out.size() > cap) overflow = true;
+            return;
+        }
+        cur.push_back(at);
+        self(self);
+        cur.pop_back();
+        for (Cell n : grid.neighbours(at)) {
+            cur.push_back(n);
+            self(self);
+            cur.pop_back();
+        }
+    };
+    if (dist[start] <= horizon) dfs(dfs);
+    if (overflow) return std::nullopt;
+    return out;
+}
+
+bool conflict_free(const Path& p, const Path& q) {
+    for (std::size_t t = 0; t < p.size(); ++t) {
+        if (p[t] == q[t]) return false;
+        if (t > 0 && p[t] == q[t - 1] && q[t] == p[t - 1]) return false;
+    }
+    return true;
+}
+
+// Which children (bit i for child i) `path` of `agent` satisfies.
+unsigned satisfied_children(const Grid& grid, const Split& split, int agent, Cell goal, const Path& path) {
+    unsigned mask = 0;
+    for (std::size_t i = 0; i < split.children.size(); ++i) {
+        ConstraintTable table(grid, goal);
+        for (const Constraint& c : split.children[i])
+            if (const std::optional<Constraint> mine = constraint_for(c, agent)) table.add(*mine);
+        if (path_satisfies(path, table)) mask |= 1u << i;
+    }
+    return mask;
+}
+
+struct SplitAudit {
+    int checked = 0;  // splits enumerated
+    std::map<std::string, int> rules;
+    std::string failure;  // first problem found
+};
+
+// Solves `inst` with `variant` for at most `node_limit` nodes, checking each split.
+SplitAudit audit_splits(const Instance& inst, const std::string& variant, int node_limit, int max_checks) {
+    SplitAudit audit;
+    Limits limits;
+    limits.node_limit = node_limit;
+    limits.time_s = 60;
+    limits.on_split = [&](const CTNode& node, const Conflict& conflict, const Split& split) {
+        if (!audit.failure.empty() || audit.checked >= max_checks) return;
+        const int a = conflict.a1, b = conflict.a2;
+        const Path& pa = node.path(a);
+        const Path& pb = node.path(b);
+        const int horizon = static_cast<int>(std::max(pa.size(), pb.size())) + 1;
+        if (horizon > 9) return;
+        const auto paths_a = all_paths(inst.grid, inst.starts[a], inst.goals[a], horizon, 20000);
+        const auto paths_b = all_paths(inst.grid, inst.starts[b], inst.goals[b], horizon, 20000);
+        if (!paths_a || !paths_b) return;
+        ++audit.checked;
+        ++audit.rules[split.rule->name];
+        const std::string where = split.rule->name + " at " + describe(conflict, inst.grid) + ": ";
+        // Progress: each child forbids the current pair of paths.
+        auto pad = [&](const Path& p) {
+            Path q = p;
+            while (static_cast<int>(q.size()) <= horizon) q.push_back(q.back());
+            return q;
+        };
+        const unsigned cur = satisfied_children(inst.grid, split, a, inst.goals[a], pad(pa)) &
+                             satisfied_children(inst.grid, split, b, inst.goals[b], pad(pb));
+        if (cur != 0) {
+            audit.failure = where + "a child keeps the current paths";
+            return;
+        }
+        // Cover: group the paths by the children they satisfy.
+        std::map<unsigned, std::vector<const Path*>> by_mask_a, by_mask_b;
+        for (const Path& p : *paths_a) by_mask_a[satisfied_children(inst.grid, split, a, inst.goals[a], p)].push_back(&p);
+        for (const Path& q : *paths_b) by_mask_b[satisfied_children(inst.grid, split, b, inst.goals[b], q)].push_back(&q);
+        for (const auto& [ma, group_a] : by_mask_a) {
+            for (const auto& [mb, group_b] : by_mask_b) {
+                if (ma & mb) continue;
+                for (const Path* p : group_a) {
+                    for (const Path* q : group_b) {
+                        if (!conflict_free(*p, *q)) continue;
+                        auto show = [&](const Path& x) {
+                            std::string s;
+                            for (Cell c : x) {
+                                const Point pt = inst.grid.point(c);
+                                s += "(" + std::to_string(pt.x) + "," + std::to_string(pt.y) + ")";
+                            }
+                            return s;
+                        };
+                        audit.failure = where + "no child admits the conflict-free pair a" + std::to_string(a) +
+                                        " " + show(*p) + ", a" + std::to_string(b) + " " + show(*q);
+                        return;
+                    }
+                }
+            }
+        }
+    };
+    (void)solve(inst, *config_from_name(variant), limits);
+    return audit;
+}
+
+// Open rooms (4x4 to 5x5, a few walls) with two agents: where rectangles occur.
+rc::Gen<test::TinyInstance> open_room() {
+    return rc::gen::exec([] {
+        const int w = *rc::gen::inRange(4, 6), h = *rc::gen::inRange(4, 6);
+        std::vector<bool> blocked(static_cast<std::size_t>(w * h), false);
+        const int walls = *rc::gen::inRange(0, 4);
+        for (int i = 0; i < walls; ++i) blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
+        Instance inst;
+        inst.grid = Grid(w, h, blocked);
+        const std::vector<Cell> free = inst.grid.free_cells();  // >= 16 - 3 cells
+        if (*rc::gen::arbitrary<bool>()) {
+            const std::vector<Cell> starts = test::draw_distinct(free, 2);
+            const std::vector<Cell> goals = test::draw_distinct(free, 2);
+            inst.starts = starts;
+            inst.goals = goals;
+        } else {
+            // Crossing in step: a0 from (0, k) rightwards and down, a1 from (k, 0)
+            // downwards and right (same x + y at time 0), walls cleared under them.
+            const int k = *rc::gen::inRange(1, std::min(w, h) - 1);
+            const int y1 = *rc::gen::inRange(k, h - 1), x2 = *rc::gen::inRange(k, w - 1);
+            inst.starts = {inst.grid.cell(0, k), inst.grid.cell(k, 0)};
+            inst.goals = {inst.grid.cell(w - 1, y1), inst.grid.cell(x2, h - 1)};
+            for (Cell c : {inst.starts[0], inst.starts[1], inst.goals[0], inst.goals[1]})
+                blocked[static_cast<std::size_t>(c)] = false;
+            inst.grid = Grid(w, h, blocked);
+            if (inst.goals[0] == inst.goals[1]) inst.goals[1] = inst.grid.cell(w - 1, h - 1) == inst.goals[0] ? inst.grid.cell(0, h - 1) : inst.grid.cell(w - 1, h - 1);
+        }  // (an unreachable goal is reported infeasible: no splits)
+        return test::TinyInstance{inst};
+    });
+}
+
+}  // namespace
+
+TEST_CASE("properties: every split made by the reasoning variants loses no solution (enumerated)") {
+    for (const char* variant : {"ICBS+rct", "ICBS+hrct", "WDG+rct"}) {
+        INFO(variant);
+        rc::prop(std::string("splits of ") + variant, [variant] {
+            const test::TinyInstance t =
+                *rc::gen::oneOf(test::tiny_instance(3), test::corridor_with_pockets(), open_room());
+            const SplitAudit audit = audit_splits(t.instance, variant, 60, 8);
+            for (const auto& [rule, n] : audit.rules) RC_CLASSIFY(n > 0, rule);
+            RC_ASSERT(audit.failure == "");
+        });
+    }
+}
+
+// Not in ctest (hidden): a search for a counterexample to the unguarded rectangle
+// split, e.g. RC_PARAMS="max_success=100000" property_tests "[.explore]".
+TEST_CASE("explore: the unguarded rectangle split", "[.explore]") {
+    rc::prop("unguarded", [] {
+        const test::TinyInstance t = *open_room();
+        const SplitAudit audit = audit_splits(t.instance, "ICBS+r!unsafe:rectangle-unguarded", 60, 8);
+        for (const auto& [rule, n] : audit.rules) RC_CLASSIFY(n > 0, rule);
+        RC_ASSERT(audit.failure == "");
+    });
+}
