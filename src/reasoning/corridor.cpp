@@ -79,15 +79,34 @@ std::optional<Corridor> find_corridor(SearchContext& ctx, CTNode& node, const Co
     if (inside == kNoCell) return std::nullopt;
     const std::optional<Chain> chain = chain_through(grid, inside);
     if (!chain) return std::nullopt;
-    auto in_cells = [&](Cell x) { return std::find(chain->cells.begin(), chain->cells.end(), x) != chain->cells.end(); };
-    if (in_cells(inst.starts[c.a1]) || in_cells(inst.starts[c.a2])) return std::nullopt;
+    auto index_in_chain = [&](Cell x) {  // 1..m, or 0 if not a chain cell
+        const auto it = std::find(chain->cells.begin(), chain->cells.end(), x);
+        return it == chain->cells.end() ? 0 : static_cast<int>(it - chain->cells.begin()) + 1;
+    };
     const Path& p1 = node.path(c.a1);
     const Path& p2 = node.path(c.a2);
     const int horizon = static_cast<int>(std::max(p1.size(), p2.size()));
-    const auto [in1, out1] = crossing(p1, c.t, *chain, horizon);
-    const auto [in2, out2] = crossing(p2, c.t, *chain, horizon);
+    auto other_end = [&](Cell e) { return e == chain->end_a ? chain->end_b : chain->end_a; };
+    // Where each agent enters and leaves the chain around the conflict; an agent that
+    // starts inside and has not left it enters "from" the end opposite its exit.
+    auto ends_of = [&](const Path& p, int agent) -> std::pair<Cell, Cell> {
+        auto [in, out] = crossing(p, c.t, *chain, horizon);
+        if (in == kNoCell && out != kNoCell && index_in_chain(inst.starts[agent]) > 0) in = other_end(out);
+        return {in, out};
+    };
+    const auto [in1, out1] = ends_of(p1, c.a1);
+    const auto [in2, out2] = ends_of(p2, c.a2);
     if (in1 == kNoCell || out1 == kNoCell || in1 == out1) return std::nullopt;
     if (in2 != out1 || out2 != in1) return std::nullopt;  // not crossing the other way
+    // Both starting inside: a1 must start on the e_0 side of a2 (else they are past
+    // each other already and need not meet).
+    const int j1 = index_in_chain(inst.starts[c.a1]), j2 = index_in_chain(inst.starts[c.a2]);
+    if (j1 > 0 && j2 > 0) {
+        const bool e0_is_a = in1 == chain->end_a;
+        const int from_e0_1 = e0_is_a ? j1 : static_cast<int>(chain->cells.size()) + 1 - j1;
+        const int from_e0_2 = e0_is_a ? j2 : static_cast<int>(chain->cells.size()) + 1 - j2;
+        if (from_e0_1 >= from_e0_2) return std::nullopt;
+    }
     Corridor r;
     r.a1 = c.a1;
     r.a2 = c.a2;

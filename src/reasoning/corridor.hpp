@@ -5,16 +5,21 @@
 // A corridor is a maximal chain x_1 .. x_m of free cells that each have exactly two
 // free neighbours; e_0 and e_{m+1} are the cells just outside its ends, L = m + 1 the
 // moves from one end to the other. A corridor conflict is a conflict inside the chain
-// (or on an edge into it) between a1 crossing from e_0 to e_{m+1} and a2 crossing the
-// other way, neither starting inside the chain.
+// (or on an edge into it) between a1 crossing toward e_{m+1} and a2 crossing toward
+// e_0. Agents may start inside the chain (start corridors); when both do, a1 starts
+// on the e_0 side of a2.
 //
-// Lemma (hocbs). Let A_1 be the first time a1 is at e_{m+1} and A_2 the first time a2
-// is at e_0 in a pair of conflict-free paths. If both arrive through the chain, their
-// passages cannot overlap (two agents in a one-lane chain moving in opposite
-// directions meet in a vertex or swap), so A_2 >= A_1 + L + 1 or A_1 >= A_2 + L + 1.
-// An arrival not through the chain (not by the move x_m -> e_{m+1}) takes at least
-// b_1, the distance from a1's start to e_{m+1} without that move. With t_1, t_2 lower
-// bounds on A_1, A_2 (distances), every pair of conflict-free paths satisfies
+// Lemma (hocbs). In a pair of conflict-free paths let A_1 be the first time a1 is at
+// e_{m+1}, A_2 the first time a2 is at e_0. If both arrive through the chain, let p_1
+// be a1's last visit of e_0 before A_1 (or time 0 when a1 starts inside and never
+// visits e_0 first) and p_2 likewise. On [p_1, A_1] a1 is on the chain (with its
+// ends), on [p_2, A_2] a2 is; if the two intervals overlap, a1 starts the overlap on
+// the e_0 side of a2 and ends it on the far side, so they meet in a cell or swap. So
+// A_1 < p_2 (then a2 came from e_{m+1} after A_1: A_2 >= A_1 + L + 1) or A_2 < p_1
+// (A_1 >= A_2 + L + 1). An arrival not through the chain (not by the move
+// x_m -> e_{m+1}) takes at least b_1, the distance from a1's start to e_{m+1} without
+// that move. With t_1, t_2 lower bounds on A_1, A_2 (distances), every pair of
+// conflict-free paths satisfies
 //     {range(a1, e_{m+1}, [0, min(b_1 - 1, t_2 + L)])}
 //   | {range(a2, e_0,     [0, min(b_2 - 1, t_1 + L)])}.
 // The split is used only when it excludes both current paths (so the search moves).

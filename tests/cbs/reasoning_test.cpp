@@ -262,3 +262,32 @@ TEST_CASE("corridor: a corridor with a way around is split only up to the detour
         CHECK(res.soc == opt);
     }
 }
+
+TEST_CASE("corridor: agents that start inside the corridor (start corridors)") {
+    // a1 starts inside the corridor of row 1 (x = 2..6) and must leave it to the left;
+    // a0 comes from the left and must cross it to the right.
+    const Instance inst = test::make_instance({"..@@@@@..", ".........", "..@@@@@.."},
+                                              {{{0, 1}, {8, 1}}, {{4, 1}, {0, 0}}});
+    const auto r = classified_root(inst, "ICBS+c");
+    const Conflict* cc = nullptr;
+    for (const Conflict& c : r->node->conflicts)
+        if (c.kind == ConflictKind::kCorridor) cc = &c;
+    REQUIRE(cc != nullptr);
+    const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, *cc);
+    REQUIRE(corridor);
+    CHECK(corridor->length == 6);
+    const long long opt = oracle_soc(inst);
+    for (const char* v : {"ICBS+c", "WDG+rct", "WDG+hrct"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == opt);
+        CHECK(res.stats.splits.count("corridor") == 1);
+    }
+    // Both inside but already past each other (a0 right of a1, a0 heading right, a1
+    // left): no corridor conflict to reason about.
+    const Instance apart = test::make_instance({"..@@@@@..", ".........", "..@@@@@.."},
+                                               {{{5, 1}, {8, 1}}, {{3, 1}, {0, 1}}});
+    const auto r2 = classified_root(apart, "ICBS+c");
+    for (const Conflict& c : r2->node->conflicts) CHECK(c.kind != ConflictKind::kCorridor);
+}
