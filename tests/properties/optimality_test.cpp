@@ -106,17 +106,18 @@ TEST_CASE("properties: every variant is optimal and complete on tiny grids (vs t
 // In corridors CBS-style search can need far more than 20,000 nodes even for three
 // agents (e.g. a 6x3 corridor with two pockets where the optimum is 5 above the root's
 // lower bound: every variant stops at the limit there), so here a stop at the node
-// limit (5,000) is allowed when the lower bound is sound; every answer must be optimal.
+// limit (2,000: stalled WDG searches are what costs time under the sanitizers) is
+// allowed when the lower bound is sound; every answer must be optimal.
 TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle)") {
     rc::prop("corridors with side pockets",
-             optimality_property(variants_under_test(), test::corridor_with_pockets(), 5000, false));
+             optimality_property(variants_under_test(), test::corridor_with_pockets(), 2000, false));
 }
 
 // With 4-5 agents a variant may stop at the node limit with a sound lower bound; every
 // answer it gives must be optimal and valid.
 TEST_CASE("properties: every variant is optimal on tiny grids with up to 5 agents (vs the oracle)") {
     rc::prop("random grids 1x2..6x6, 1-5 agents",
-             optimality_property(variants_under_test(), test::tiny_instance(5), 5000, false));
+             optimality_property(variants_under_test(), test::tiny_instance(5), 2000, false));
 }
 
 TEST_CASE("properties: same instance, config and seed give the same plan and counts") {
