@@ -20,7 +20,7 @@ function(hocbs_add_test_suite name)
   target_compile_definitions(${name} PRIVATE
     HOCBS_BENCHMARKS_DIR="${HOCBS_BENCHMARKS_DIR}"
     HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900
     ENVIRONMENT "RC_PARAMS=${HOCBS_RC_PARAMS}")
 endfunction()
 

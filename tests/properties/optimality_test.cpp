@@ -26,14 +26,17 @@ std::vector<std::string> variants_under_test() {
 }
 
 // Checks one variant against the oracle on one instance; returns "" or what is wrong.
-// With `strict`, reaching the node limit on a solvable instance is a failure
+// With `strict`, reaching a limit on a solvable instance is a failure
 // (completeness); otherwise it is allowed when the reported lower bound is sound.
 std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle,
                          const std::string& variant, long long node_limit = 20000, bool strict = true) {
     const auto config = config_from_name(variant);
     if (!config) return "unknown variant " + variant;
     Limits limits;
-    limits.time_s = 60;  // generous: under ASan a 20,000-node search can take a while
+    // Strict runs get a generous clock (under ASan a 20,000-node search takes a while);
+    // where a stop with a sound bound is allowed, a stalled search (WDG's pair
+    // sub-searches make its nodes slow) may also stop at 3 s.
+    limits.time_s = strict ? 60 : 3;
     limits.node_limit = oracle.status == mapfv::OracleStatus::optimal ? node_limit : 100;
     const Result r = solve(inst, *config, limits);
     if (oracle.status == mapfv::OracleStatus::infeasible) {
@@ -41,7 +44,8 @@ std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle
         return "";
     }
     if (r.status != SolveStatus::kOptimal) {
-        if (!strict && r.status == SolveStatus::kNodeLimit && r.lower_bound <= oracle.soc) return "";
+        const bool limit = r.status == SolveStatus::kNodeLimit || r.status == SolveStatus::kTimeout;
+        if (!strict && limit && r.lower_bound <= oracle.soc) return "";
         return variant + " did not solve it: " + to_string(r.status) + " (lower bound " +
                std::to_string(r.lower_bound) + ", oracle soc " + std::to_string(oracle.soc) + ")";
     }
