@@ -4,6 +4,7 @@
 
 #include "cbs/search_context.hpp"
 #include "reasoning/head_on.hpp"
+#include "support/classified_root.hpp"
 #include "support/instances.hpp"
 #include "support/validate.hpp"
 
@@ -11,24 +12,7 @@ using namespace hocbs;
 
 namespace {
 
-struct Root {
-    DistanceTable distances;
-    SolverConfig config;
-    Limits limits;
-    Stats stats;
-    std::unique_ptr<SearchContext> ctx;
-    std::unique_ptr<CTNode> node;
-};
-
-std::unique_ptr<Root> classified_root(const Instance& inst, const std::string& variant) {
-    auto r = std::make_unique<Root>();
-    r->distances = DistanceTable(inst);
-    r->config = *config_from_name(variant);
-    r->ctx = std::make_unique<SearchContext>(inst, r->distances, r->config, r->limits, r->stats);
-    r->node = r->ctx->make_root({});
-    r->ctx->classify(*r->node);
-    return r;
-}
+using test::classified_root;
 
 }  // namespace
 
