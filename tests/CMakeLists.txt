@@ -27,6 +27,24 @@ endfunction()
 hocbs_add_test_suite(core_tests core/grid_test.cpp core/plan_test.cpp)
 hocbs_add_test_suite(io_tests io/movingai_test.cpp io/malformed_test.cpp io/benchmarks_test.cpp)
 
+# A command-line test "PREFIX: NAME": runs COMMAND and checks its exit code (a number or
+# a regex such as "0|3") and optionally STDOUT/STDERR regexes; CLEAN is removed first.
+function(hocbs_expect_test prefix name exit_code)
+  cmake_parse_arguments(T "" "STDERR;STDOUT;CLEAN" "COMMAND" ${ARGN})
+  set(defs "-DEXIT=${exit_code}")
+  foreach(opt STDERR STDOUT)
+    if(T_${opt})
+      list(APPEND defs "-D${opt}_MATCHES=${T_${opt}}")
+    endif()
+  endforeach()
+  if(T_CLEAN)
+    list(APPEND defs "-DCLEAN=${T_CLEAN}")
+  endif()
+  string(REPLACE ";" "@@" cmd "${T_COMMAND}")
+  add_test(NAME "${prefix}: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
+           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+endfunction()
+
 # The command line: exit codes and messages.
 add_subdirectory(cli)
 hocbs_add_test_suite(cbs_tests cbs/low_level_test.cpp cbs/mdd_test.cpp cbs/cbs_test.cpp

@@ -9,20 +9,7 @@ set(AUDIT_INST ${PROJECT_SOURCE_DIR}/instances)
 # Like tests/cli: exit code (a regex: "0|3" when runs may time out) and regexes on
 # stdout/stderr; CLEAN names a path removed first.
 function(hocbs_audit_cli_test name exit_code)
-  cmake_parse_arguments(T "" "STDERR;STDOUT;CLEAN" "COMMAND" ${ARGN})
-  set(defs "-DEXIT=${exit_code}")
-  if(T_STDERR)
-    list(APPEND defs "-DSTDERR_MATCHES=${T_STDERR}")
-  endif()
-  if(T_STDOUT)
-    list(APPEND defs "-DSTDOUT_MATCHES=${T_STDOUT}")
-  endif()
-  if(T_CLEAN)
-    list(APPEND defs "-DCLEAN=${T_CLEAN}")
-  endif()
-  string(REPLACE ";" "@@" cmd "${T_COMMAND}")
-  add_test(NAME "audit cli: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
-           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_fresh.cmake)
+  hocbs_expect_test("audit cli" "${name}" "${exit_code}" ${ARGN})
   set_tests_properties("audit cli: ${name}" PROPERTIES TIMEOUT 300)
 endfunction()
 

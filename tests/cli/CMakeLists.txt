@@ -1,19 +1,8 @@
 # Command-line tests: exit codes and the one-line error messages.
-set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 set(INST ${PROJECT_SOURCE_DIR}/instances)
 
 function(hocbs_cli_test name exit_code)
-  cmake_parse_arguments(T "" "STDERR;STDOUT" "COMMAND" ${ARGN})
-  set(defs -DEXIT=${exit_code})
-  if(T_STDERR)
-    list(APPEND defs "-DSTDERR_MATCHES=${T_STDERR}")
-  endif()
-  if(T_STDOUT)
-    list(APPEND defs "-DSTDOUT_MATCHES=${T_STDOUT}")
-  endif()
-  string(REPLACE ";" "@@" cmd "${T_COMMAND}")
-  add_test(NAME "cli: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
-           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${EXPECT})
+  hocbs_expect_test("cli" "${name}" "${exit_code}" ${ARGN})
 endfunction()
 
 hocbs_cli_test("info prints the summary of the demo instance" 0

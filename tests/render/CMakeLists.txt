@@ -5,22 +5,11 @@ target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # The command line: exit codes and messages (tests/cli/expect.cmake), and multi-step
 # checks (cli_steps.cmake) that parse the SVG with python3's XML parser when present.
 find_program(HOCBS_PYTHON3 python3)
-set(RENDER_EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
 set(RENDER_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(RENDER_INST ${PROJECT_SOURCE_DIR}/instances)
 
 function(hocbs_render_cli_test name exit_code)
-  cmake_parse_arguments(T "" "STDERR;STDOUT" "COMMAND" ${ARGN})
-  set(defs -DEXIT=${exit_code})
-  if(T_STDERR)
-    list(APPEND defs "-DSTDERR_MATCHES=${T_STDERR}")
-  endif()
-  if(T_STDOUT)
-    list(APPEND defs "-DSTDOUT_MATCHES=${T_STDOUT}")
-  endif()
-  string(REPLACE ";" "@@" cmd "${T_COMMAND}")
-  add_test(NAME "render-cli: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
-           -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${RENDER_EXPECT})
+  hocbs_expect_test("render-cli" "${name}" "${exit_code}" ${ARGN})
 endfunction()
 
 function(hocbs_render_cli_steps name case)
