@@ -19,7 +19,8 @@ SearchContext::SearchContext(const Instance& instance, const DistanceTable& dist
       config_(config),
       limits_(limits),
       stats_(stats),
-      start_(std::chrono::steady_clock::now()) {}
+      start_(std::chrono::steady_clock::now()),
+      avoid_(instance.grid.num_cells()) {}
 
 double SearchContext::elapsed_s() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -73,10 +74,16 @@ std::optional<Path> SearchContext::plan(const CTNode& node, int agent,
                                         const std::vector<Constraint>& extra, int min_cost) {
     PhaseTimer timer(stats_.time_low_level_s);
     const ConstraintTable table = table_for(node, agent, extra);
-    ConflictAvoidanceTable avoid;
+    // The one avoidance table follows the nodes: only paths that differ from what it
+    // holds are swapped (it holds references, so a path's address is never reused).
+    avoid_paths_.resize(num_agents());
     for (int other = 0; other < num_agents(); ++other) {
-        if (other != agent && other < static_cast<int>(node.paths.size()) && node.paths[other])
-            avoid.add_path(*node.paths[other]);
+        const bool wanted = other != agent && other < static_cast<int>(node.paths.size());
+        const std::shared_ptr<const Path>& want = wanted ? node.paths[other] : kNoPath;
+        if (avoid_paths_[other] == want) continue;
+        if (avoid_paths_[other]) avoid_.remove_path(*avoid_paths_[other]);
+        if (want) avoid_.add_path(*want);
+        avoid_paths_[other] = want;
     }
     PathRequest request;
     request.grid = &instance_.grid;
@@ -84,7 +91,7 @@ std::optional<Path> SearchContext::plan(const CTNode& node, int agent,
     request.goal = instance_.goals[agent];
     request.distance_to_goal = &distances_.of(agent);
     request.constraints = &table;
-    request.avoid = &avoid;
+    request.avoid = &avoid_;
     request.min_cost = min_cost;
     LowLevelStats ll;
     std::optional<Path> path = find_path(request, ll);

@@ -14,6 +14,7 @@
 #include "cbs/search.hpp"
 #include "cbs/split.hpp"
 #include "core/distance_table.hpp"
+#include "low_level/conflict_avoidance.hpp"
 #include "low_level/space_time_astar.hpp"
 
 namespace hocbs {
@@ -69,6 +70,9 @@ private:
     Stats& stats_;
     std::chrono::steady_clock::time_point start_;
     std::unordered_map<std::uint64_t, int> distance_memo_;
+    ConflictAvoidanceTable avoid_;  // of the paths in avoid_paths_
+    std::vector<std::shared_ptr<const Path>> avoid_paths_;    // per agent, null if absent
+    static inline const std::shared_ptr<const Path> kNoPath{};
 };
 
 // Scoped accumulation of wall time into a Stats field.

@@ -12,27 +12,35 @@ namespace hocbs {
 bool mdds_compatible(const Mdd& m1, const Mdd& m2) {
     if (m1.empty() || m2.empty()) return false;
     const int depth = std::max(m1.cost(), m2.cost());
-    auto key = [](Cell a, Cell b) {
-        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-               static_cast<std::uint32_t>(b);
-    };
-    std::vector<std::pair<Cell, Cell>> level;
     if (m1.level(0)[0] == m2.level(0)[0]) return false;
-    level.emplace_back(m1.level(0)[0], m2.level(0)[0]);
+    // Pairs of MDD nodes (index in m1's level << 32 | index in m2's level) reachable
+    // without a conflict, one depth at a time.
+    std::vector<std::uint64_t> level{0}, next;
     for (int t = 0; t < depth; ++t) {
-        std::vector<std::pair<Cell, Cell>> next;
-        std::unordered_set<std::uint64_t> seen;
-        for (auto [x, y] : level) {
-            for (Cell nx : m1.successors(x, t)) {
-                for (Cell ny : m2.successors(y, t)) {
-                    if (nx == ny) continue;                // vertex conflict
-                    if (nx == y && ny == x) continue;      // swap
-                    if (seen.insert(key(nx, ny)).second) next.emplace_back(nx, ny);
+        const std::vector<Cell>& l1 = m1.level(t);
+        const std::vector<Cell>& l2 = m2.level(t);
+        const std::vector<Cell>& n1 = m1.level(t + 1);
+        const std::vector<Cell>& n2 = m2.level(t + 1);
+        next.clear();
+        for (const std::uint64_t s : level) {
+            const int i = static_cast<int>(s >> 32);
+            const int j = static_cast<int>(s & 0xFFFFFFFFU);
+            const Cell x = l1[i];
+            const Cell y = l2[j];
+            for (const int ci : m1.child_indices(t, i)) {
+                const Cell nx = n1[ci];
+                for (const int cj : m2.child_indices(t, j)) {
+                    const Cell ny = n2[cj];
+                    if (nx == ny) continue;             // vertex conflict
+                    if (nx == y && ny == x) continue;   // swap
+                    next.push_back((static_cast<std::uint64_t>(ci) << 32) | static_cast<std::uint32_t>(cj));
                 }
             }
         }
         if (next.empty()) return false;
-        level = std::move(next);
+        std::sort(next.begin(), next.end());
+        next.erase(std::unique(next.begin(), next.end()), next.end());
+        level.swap(next);
     }
     return true;
 }
@@ -44,20 +52,34 @@ bool is_cardinal(ConflictClass c) {
            c == ConflictClass::kHeadOn;
 }
 
-void append_key(std::string& key, const Constraint& c) {
-    for (int x : {static_cast<int>(c.kind), c.cell, c.cell2, c.t, c.t2}) {
-        key += std::to_string(x);
-        key += ',';
+// The constraints on `agent` at `node`, as a canonical string (sorted): with the
+// agent, it determines the agent's optimal cost and MDD.
+std::string signature(const SearchContext& ctx, const CTNode& node, int agent) {
+    std::vector<std::string> parts;
+    for (const Constraint& c : ctx.constraints_of(node, agent)) {
+        std::string part;
+        for (int x : {static_cast<int>(c.kind), c.cell, c.cell2, c.t, c.t2}) {
+            part += std::to_string(x);
+            part += ',';
+        }
+        parts.push_back(std::move(part));
     }
-    key += ';';
+    std::sort(parts.begin(), parts.end());
+    std::string key;
+    for (const std::string& p : parts) key += p + ';';
+    return key;
 }
 
 }  // namespace
 
-int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2) {
+int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry) {
     const Instance& inst = ctx.instance();
     const int c1 = path_cost(node.path(a1), inst.goals[a1]);
     const int c2 = path_cost(node.path(a2), inst.goals[a2]);
+    if (entry.pair_cost >= 0) {
+        ++memo_hits_;
+        return std::max(0, entry.pair_cost - c1 - c2);
+    }
     // The two agents' constraints, renumbered to agents 0 and 1.
     std::vector<Constraint> constraints;
     for (int which : {0, 1}) {
@@ -66,19 +88,6 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
             c.agent = which;
             constraints.push_back(c);
         }
-    }
-    std::string key = std::to_string(a1) + "/" + std::to_string(a2) + ":";
-    std::vector<std::string> parts;
-    for (const Constraint& c : constraints) {
-        std::string part = std::to_string(c.agent) + ":";
-        append_key(part, c);
-        parts.push_back(std::move(part));
-    }
-    std::sort(parts.begin(), parts.end());
-    for (const std::string& p : parts) key += p;
-    if (auto it = memo_.find(key); it != memo_.end()) {
-        ++memo_hits_;
-        return std::max(0, it->second - c1 - c2);
     }
     ++pair_solves_;
     Instance pair;
@@ -103,7 +112,7 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     // A result cut short by the node limit is as deterministic as a complete one and is
     // kept; one cut short by the clock is not.
     if (r.status != SolveStatus::kTimeout && r.status != SolveStatus::kMemoryLimit)
-        memo_[key] = static_cast<int>(cost);
+        entry.pair_cost = static_cast<int>(cost);
     return static_cast<int>(cost - c1 - c2);
 }
 
@@ -123,15 +132,37 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node) {
     if (kind == Heuristic::kCG) {
         return minimum_vertex_cover(k, {cardinal_pairs.begin(), cardinal_pairs.end()});
     }
+    // Dependency and weight of a pair are functions of the two agents' constraints
+    // (which fix their costs and MDDs), so they are memoised under those.
+    std::unordered_map<int, std::string> signatures;
+    auto signature_of = [&](int a) -> const std::string& {
+        auto it = signatures.find(a);
+        if (it == signatures.end()) it = signatures.emplace(a, signature(ctx, node, a)).first;
+        return it->second;
+    };
     std::vector<std::pair<int, int>> dependent;
+    std::vector<PairEntry*> entries;
     for (const auto& p : pairs) {
-        if (cardinal_pairs.count(p) || !mdds_compatible(ctx.mdd(node, p.first), ctx.mdd(node, p.second)))
+        const std::string key = std::to_string(p.first) + '/' + std::to_string(p.second) + ':' +
+                                signature_of(p.first) + '|' + signature_of(p.second);
+        PairEntry& entry = memo_[key];  // references into an unordered_map stay valid
+        if (cardinal_pairs.count(p)) {
+            entry.dependent = 1;  // a cardinal conflict: the MDDs are incompatible
+        } else if (entry.dependent < 0) {
+            entry.dependent = !mdds_compatible(ctx.mdd(node, p.first), ctx.mdd(node, p.second));
+        } else {
+            ++memo_hits_;
+        }
+        if (entry.dependent == 1) {
             dependent.push_back(p);
+            entries.push_back(&entry);
+        }
     }
     if (kind == Heuristic::kDG) return minimum_vertex_cover(k, dependent);
     std::vector<WeightedEdge> edges;
-    for (auto [a1, a2] : dependent) {
-        const int w = pair_weight(ctx, node, a1, a2);
+    for (std::size_t i = 0; i < dependent.size(); ++i) {
+        const auto [a1, a2] = dependent[i];
+        const int w = pair_weight(ctx, node, a1, a2, *entries[i]);
         if (w > 0) edges.push_back({a1, a2, w});
         if (ctx.out_of_time()) break;
     }

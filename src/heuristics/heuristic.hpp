@@ -29,8 +29,13 @@ public:
     long long pair_memo_hits() const { return memo_hits_; }
 
 private:
-    int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2);
-    std::unordered_map<std::string, int> memo_;
+    // What is known of a pair of agents under given constraints.
+    struct PairEntry {
+        signed char dependent = -1;  // -1: not checked yet
+        int pair_cost = -1;          // optimal (or bounded) two-agent cost; -1: not solved
+    };
+    int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry);
+    std::unordered_map<std::string, PairEntry> memo_;
     long long pair_solves_ = 0;
     long long memo_hits_ = 0;
 };

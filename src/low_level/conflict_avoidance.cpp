@@ -5,38 +5,63 @@
 
 namespace hocbs {
 
-namespace {
-std::uint64_t move_key(Cell from, Cell to, int t) {
-    std::uint64_t h = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(to)) << 32) |
-                      static_cast<std::uint32_t>(t);
-    return h * 31 + static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) * 0x9E3779B97F4A7C15ULL;
+void ConflictAvoidanceTable::add(Cell v, Event e) {
+    if (v >= static_cast<Cell>(slot_.size())) slot_.resize(v + 1, -1);
+    if (slot_[v] < 0) {
+        slot_[v] = static_cast<int>(lists_.size());
+        lists_.emplace_back();
+    }
+    lists_[slot_[v]].push_back(e);
 }
-}  // namespace
+
+void ConflictAvoidanceTable::remove(Cell v, Event e) {
+    if (v < 0 || v >= static_cast<Cell>(slot_.size()) || slot_[v] < 0) return;
+    std::vector<Event>& list = lists_[slot_[v]];
+    if (auto it = std::find(list.begin(), list.end(), e); it != list.end()) {
+        *it = list.back();
+        list.pop_back();
+    }
+}
 
 void ConflictAvoidanceTable::add_path(const Path& path) {
     if (path.empty()) return;
     const int end = static_cast<int>(path.size()) - 1;
     for (int t = 0; t < end; ++t) {
-        ++at_[key(path[t], t)];
-        if (path[t + 1] != path[t]) ++moves_[move_key(path[t], path[t + 1], t + 1)];
+        add(path[t], {t, kOccupied});
+        if (path[t + 1] != path[t]) add(path[t + 1], {t + 1, path[t]});
     }
-    parked_[path.back()].push_back(end);
-    horizon_ = std::max(horizon_, end);
+    add(path.back(), {end, kParked});
+    ++ends_[end];
+}
+
+void ConflictAvoidanceTable::remove_path(const Path& path) {
+    if (path.empty()) return;
+    const int end = static_cast<int>(path.size()) - 1;
+    for (int t = 0; t < end; ++t) {
+        remove(path[t], {t, kOccupied});
+        if (path[t + 1] != path[t]) remove(path[t + 1], {t + 1, path[t]});
+    }
+    remove(path.back(), {end, kParked});
+    if (auto it = ends_.find(end); it != ends_.end() && --it->second == 0) ends_.erase(it);
 }
 
 int ConflictAvoidanceTable::vertex_conflicts(Cell v, int t) const {
+    const std::vector<Event>* list = events(v);
+    if (!list) return 0;
     int n = 0;
-    if (auto it = at_.find(key(v, t)); it != at_.end()) n += it->second;
-    if (auto it = parked_.find(v); it != parked_.end()) {
-        for (int from : it->second) n += (t >= from);
+    for (const Event& e : *list) {
+        n += (e.from == kOccupied && e.t == t) || (e.from == kParked && t >= e.t);
     }
     return n;
 }
 
 int ConflictAvoidanceTable::edge_conflicts(Cell u, Cell v, int t) const {
     if (u == v) return 0;
-    auto it = moves_.find(move_key(v, u, t));
-    return it == moves_.end() ? 0 : it->second;
+    const std::vector<Event>* list = events(u);  // agents entering u from v at t
+    if (!list) return 0;
+    int n = 0;
+    for (const Event& e : *list) n += (e.from == v && e.t == t);
+    return n;
 }
 
 }  // namespace hocbs

@@ -1,10 +1,12 @@
 // The conflict-avoidance table: where the other agents are, so that the low level
 // can break ties toward paths with fewer conflicts (Standley 2010; used by all CBS
-// variants). An agent occupies its last cell forever after its path ends.
+// variants). An agent occupies its last cell forever after its path ends. Paths can
+// be added and removed again, so that one table follows the high level from node to
+// node with only the paths that changed. Per cell it keeps a short list of events
+// (occupied at t, entered at t from a cell, parked from t): queries scan one list.
 #pragma once
 
-#include <cstdint>
-#include <unordered_map>
+#include <map>
 #include <vector>
 
 #include "core/plan.hpp"
@@ -13,25 +15,37 @@ namespace hocbs {
 
 class ConflictAvoidanceTable {
 public:
+    explicit ConflictAvoidanceTable(int num_cells = 0) : slot_(num_cells, -1) {}
+
     void add_path(const Path& path);
+    // Removes a path added before (the same cells and times).
+    void remove_path(const Path& path);
 
     // How many of the recorded agents are at v at time t.
     int vertex_conflicts(Cell v, int t) const;
     // How many of the recorded agents move v -> u arriving at t (a swap with u -> v).
     int edge_conflicts(Cell u, Cell v, int t) const;
     // The last time at which the table changes (after it, counts depend on cells only).
-    int horizon() const { return horizon_; }
-    bool empty() const { return at_.empty() && parked_.empty(); }
+    int horizon() const { return ends_.empty() ? 0 : ends_.rbegin()->first; }
+    bool empty() const { return ends_.empty(); }
 
 private:
-    static std::uint64_t key(Cell v, int t) {
-        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) << 32) |
-               static_cast<std::uint32_t>(t);
+    static constexpr Cell kOccupied = -2;  // Event::from of "at the cell at t"
+    static constexpr Cell kParked = -3;    // Event::from of "at the cell from t on"
+    struct Event {
+        int t;
+        Cell from;  // a cell: entered from it at t; or kOccupied / kParked
+        bool operator==(const Event&) const = default;
+    };
+    void add(Cell v, Event e);
+    void remove(Cell v, Event e);
+    const std::vector<Event>* events(Cell v) const {
+        if (v < 0 || v >= static_cast<Cell>(slot_.size()) || slot_[v] < 0) return nullptr;
+        return &lists_[slot_[v]];
     }
-    std::unordered_map<std::uint64_t, int> at_;             // (cell, t) -> count, t < end
-    std::unordered_map<std::uint64_t, int> moves_;          // (to, t) -> from cells mixed
-    std::unordered_map<Cell, std::vector<int>> parked_;     // cell -> times from which parked
-    int horizon_ = 0;
+    std::vector<int> slot_;                  // cell -> index in lists_, -1 if none yet
+    std::vector<std::vector<Event>> lists_;  // events per touched cell
+    std::map<int, int> ends_;                // path end -> count
 };
 
 }  // namespace hocbs

@@ -3,7 +3,7 @@
 #include "low_level/mdd.hpp"
 
 #include <algorithm>
-#include <unordered_map>
+#include <cstdint>
 
 #include "core/distance_table.hpp"
 
@@ -21,44 +21,52 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
     // States are (cell, left): `left` records that the path has been off its goal at
     // some time >= min_cost - 1, which a length constraint "cost >= min_cost" needs
     // (the cost is one more than the last time off the goal). Without such a
-    // constraint every state counts as `left`.
+    // constraint every state counts as `left`. A state is coded as 2 * cell + left.
     const int lm = ct.min_cost();
     auto left_after = [&](bool left, Cell v, int t) { return left || lm <= 0 || (t >= lm - 1 && v != goal); };
-    using State = std::pair<Cell, bool>;
-    std::vector<std::vector<State>> levels(cost + 1);
-    std::vector<std::vector<std::vector<int>>> children(cost);
-    levels[0] = {{start, left_after(false, start, 0)}};
+    // Scratch per thread: the index of a state in the level being built, -1 if absent.
+    thread_local std::vector<int> mark;
+    if (mark.size() < 2 * static_cast<std::size_t>(grid.num_cells())) mark.assign(2 * grid.num_cells(), -1);
+
+    std::vector<std::vector<int>> levels(cost + 1);        // state codes
+    std::vector<std::vector<int>> begin(cost), edges(cost);  // CSR of the moves, per level
+    levels[0] = {2 * start + static_cast<int>(left_after(false, start, 0))};
     for (int t = 1; t <= cost; ++t) {
-        std::unordered_map<long long, int> index;
-        std::vector<State>& next = levels[t];
-        children[t - 1].resize(levels[t - 1].size());
-        for (std::size_t i = 0; i < levels[t - 1].size(); ++i) {
-            const Cell u = levels[t - 1][i].first;  // (not a structured binding: clang 14
-            const bool left = levels[t - 1][i].second;  // cannot capture those in a lambda)
+        std::vector<int>& next = levels[t];
+        begin[t - 1].reserve(levels[t - 1].size() + 1);
+        for (const int code : levels[t - 1]) {
+            const Cell u = code >> 1;
+            const bool left = code & 1;
+            begin[t - 1].push_back(static_cast<int>(edges[t - 1].size()));
             auto consider = [&](Cell v) {
                 if (dist[v] > cost - t) return;
                 if (t == cost && v != goal) return;
                 if (!ct.move_allowed(u, v, t)) return;
                 const bool l = left_after(left, v, t);
                 if (t == cost && !l) return;
-                auto [it, fresh] = index.emplace(2LL * v + l, static_cast<int>(next.size()));
-                if (fresh) next.push_back({v, l});
-                children[t - 1][i].push_back(it->second);
+                const int c = 2 * v + static_cast<int>(l);
+                if (mark[c] < 0) {
+                    mark[c] = static_cast<int>(next.size());
+                    next.push_back(c);
+                }
+                edges[t - 1].push_back(mark[c]);
             };
             consider(u);
             for (Cell v : grid.neighbours(u)) consider(v);
         }
+        begin[t - 1].push_back(static_cast<int>(edges[t - 1].size()));
+        for (const int c : next) mark[c] = -1;
         if (next.empty()) return mdd;
     }
-    if (cost == 0 && !levels[0][0].second) return mdd;
+    if (cost == 0 && !(levels[0][0] & 1)) return mdd;
     // Backward: keep states with a path to the last level.
     std::vector<std::vector<char>> alive(cost + 1);
     alive[cost].assign(levels[cost].size(), 1);
     for (int t = cost - 1; t >= 0; --t) {
         alive[t].assign(levels[t].size(), 0);
         for (std::size_t i = 0; i < levels[t].size(); ++i) {
-            for (int c : children[t][i]) {
-                if (alive[t + 1][c]) {
+            for (int e = begin[t][i]; e < begin[t][i + 1]; ++e) {
+                if (alive[t + 1][edges[t][e]]) {
                     alive[t][i] = 1;
                     break;
                 }
@@ -69,26 +77,37 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
     // Project the live states onto cells: levels of sorted cells and the moves.
     mdd.levels_.resize(cost + 1);
     for (int t = 0; t <= cost; ++t) {
+        std::vector<Cell>& cells = mdd.levels_[t];
         for (std::size_t i = 0; i < levels[t].size(); ++i)
-            if (alive[t][i]) mdd.levels_[t].push_back(levels[t][i].first);
-        std::sort(mdd.levels_[t].begin(), mdd.levels_[t].end());
-        mdd.levels_[t].erase(std::unique(mdd.levels_[t].begin(), mdd.levels_[t].end()),
-                             mdd.levels_[t].end());
+            if (alive[t][i]) cells.push_back(levels[t][i] >> 1);
+        std::sort(cells.begin(), cells.end());
+        cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
     }
-    mdd.children_.resize(cost);
+    mdd.child_begin_.resize(cost);
+    mdd.child_.resize(cost);
+    std::vector<std::uint64_t> moves;  // (from index << 32) | to index
     for (int t = 0; t < cost; ++t) {
-        mdd.children_[t].resize(mdd.levels_[t].size());
+        moves.clear();
         for (std::size_t i = 0; i < levels[t].size(); ++i) {
             if (!alive[t][i]) continue;
-            const int from = mdd.index_of(levels[t][i].first, t);
-            for (int c : children[t][i]) {
-                if (alive[t + 1][c]) mdd.children_[t][from].push_back(mdd.index_of(levels[t + 1][c].first, t + 1));
+            const auto from = static_cast<std::uint64_t>(mdd.index_of(levels[t][i] >> 1, t));
+            for (int e = begin[t][i]; e < begin[t][i + 1]; ++e) {
+                const int c = edges[t][e];
+                if (alive[t + 1][c])
+                    moves.push_back(from << 32 | static_cast<std::uint32_t>(mdd.index_of(levels[t + 1][c] >> 1, t + 1)));
             }
         }
-        for (auto& c : mdd.children_[t]) {
-            std::sort(c.begin(), c.end());
-            c.erase(std::unique(c.begin(), c.end()), c.end());
+        std::sort(moves.begin(), moves.end());
+        moves.erase(std::unique(moves.begin(), moves.end()), moves.end());
+        std::vector<int>& cb = mdd.child_begin_[t];
+        std::vector<int>& ch = mdd.child_[t];
+        cb.assign(mdd.levels_[t].size() + 1, 0);
+        ch.reserve(moves.size());
+        for (const std::uint64_t m : moves) {
+            ++cb[(m >> 32) + 1];
+            ch.push_back(static_cast<int>(m & 0xFFFFFFFFU));
         }
+        for (std::size_t i = 1; i < cb.size(); ++i) cb[i] += cb[i - 1];
     }
     return mdd;
 }
@@ -117,7 +136,7 @@ bool Mdd::has_move(Cell u, Cell v, int t) const {
     const int i = index_of(u, t - 1);
     const int j = index_of(v, t);
     if (i < 0 || j < 0) return false;
-    const auto& c = children_[t - 1][i];
+    const std::span<const int> c = child_indices(t - 1, i);
     return std::binary_search(c.begin(), c.end(), j);
 }
 
@@ -127,7 +146,7 @@ std::vector<Cell> Mdd::successors(Cell v, int t) const {
     const int i = index_of(v, t);
     if (i < 0) return {};
     std::vector<Cell> out;
-    for (int j : children_[t][i]) out.push_back(levels_[t + 1][j]);
+    for (int j : child_indices(t, i)) out.push_back(levels_[t + 1][j]);
     return out;
 }
 

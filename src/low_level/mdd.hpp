@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/grid.hpp"
@@ -36,6 +37,14 @@ public:
     bool has_move(Cell u, Cell v, int t) const;
     // Successors of node (v, t) at depth t+1.
     std::vector<Cell> successors(Cell v, int t) const;
+    // Index-level access for product searches over several MDDs (no allocation): the
+    // indices in level(t + 1) of the successors of level(t)[i]; for t >= cost, the
+    // goal's self-loop {0}.
+    std::span<const int> child_indices(int t, int i) const {
+        if (t >= cost_) return {goal_loop_.data(), 1};
+        const std::vector<int>& begin = child_begin_[t];
+        return {child_[t].data() + begin[i], static_cast<std::size_t>(begin[i + 1] - begin[i])};
+    }
     // True when every walk of the MDD from the start (time 0) to the goal at `cost`
     // visits a node (v, t), t <= cost, with blocked(v, t) (walks over-approximate paths,
     // so this never claims more than holds): constraints forbidding those nodes raise
@@ -50,9 +59,12 @@ private:
     int cost_ = 0;
     Cell goal_ = kNoCell;
     std::vector<std::vector<Cell>> levels_;
-    // children_[t][i]: indices in levels_[t+1] of the successors of levels_[t][i]
-    std::vector<std::vector<std::vector<int>>> children_;
+    // The successors of levels_[t][i] are child_[t][child_begin_[t][i] .. child_begin_[t][i+1]),
+    // indices in levels_[t + 1], sorted.
+    std::vector<std::vector<int>> child_begin_;
+    std::vector<std::vector<int>> child_;
     std::vector<Cell> goal_level_;
+    std::vector<int> goal_loop_{0};
 };
 
 using MddPtr = std::shared_ptr<const Mdd>;
@@ -68,7 +80,7 @@ bool Mdd::every_path_hits(Blocked blocked) const {
         bool any = false;
         for (std::size_t i = 0; i < levels_[t].size(); ++i) {
             if (!reach[i]) continue;
-            for (int j : children_[t][i]) {
+            for (int j : child_indices(t, static_cast<int>(i))) {
                 if (!next[j] && !blocked(levels_[t + 1][j], t + 1)) next[j] = 1, any = true;
             }
         }
