@@ -1,5 +1,5 @@
 // The CBS high level: best-first search over the constraint tree with a total,
-// explicit order (f, then h, then fewer conflicts, then node id), lazy conflict
+// explicit order (f, then fewer conflicts, then h, then node id), lazy conflict
 // classification, incremental conflict detection, and wall-clock, node and memory
 // limits that end the search with the best lower bound instead of failing.
 #include "cbs/search.hpp"
@@ -47,8 +47,8 @@ long long peak_resident_bytes() {
 struct NodeOrder {  // priority_queue: true when a comes after b
     bool operator()(const CTNode* a, const CTNode* b) const {
         if (a->f != b->f) return a->f > b->f;
-        if (a->h != b->h) return a->h > b->h;
         if (a->conflicts.size() != b->conflicts.size()) return a->conflicts.size() > b->conflicts.size();
+        if (a->h != b->h) return a->h > b->h;
         return a->id > b->id;
     }
 };
@@ -74,6 +74,7 @@ private:
     CTNode* make_child(CTNode& parent, const std::vector<Constraint>& constraints,
                        const std::string& rule);
     const Conflict& choose_conflict(CTNode& node);
+    bool adopt_bypass(CTNode& node, const std::vector<CTNode*>& children);
     void finish(SolveStatus status) {
         result_.status = status;
         result_.runtime_s = ctx_.elapsed_s();
@@ -123,12 +124,19 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
     std::vector<int> replanned;
     for (int a = 0; a < k; ++a) {
         if (!affected[a]) continue;
-        child->mdds[a] = nullptr;
         ConstraintTable fresh(inst.grid, inst.goals[a]);
+        bool mdd_kept = child->mdds[a] != nullptr;
         for (const Constraint& c : constraints) {
-            if (const std::optional<Constraint> mine = constraint_for(c, a)) fresh.add(*mine);
+            if (const std::optional<Constraint> mine = constraint_for(c, a)) {
+                fresh.add(*mine);
+                mdd_kept = mdd_kept && child->mdds[a]->unchanged_by(*mine);
+            }
         }
+        // An MDD no new constraint touches is still the agent's MDD (length
+        // constraints on another agent mostly leave every other agent's MDD alone).
+        if (!mdd_kept) child->mdds[a] = nullptr;
         if (path_satisfies(parent.path(a), fresh)) continue;
+        child->mdds[a] = nullptr;
         const int old_cost = path_cost(parent.path(a), inst.goals[a]);
         std::optional<Path> path = ctx_.plan(*child, a, {}, old_cost);
         if (!path) return nullptr;
@@ -178,6 +186,24 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
     return *best;
 }
 
+// Bypass: a child as cheap as `node` with fewer conflicts. Its paths satisfy the
+// child's constraints, a superset of the node's, at the node's cost, so they are an
+// optimal plan for the node too; the node takes them (its MDDs stay valid: every
+// agent's constraints and cost are unchanged, and so is its h, a bound on the node's
+// constraints) and goes back to the open list; the children are dropped.
+bool HighLevel::adopt_bypass(CTNode& node, const std::vector<CTNode*>& children) {
+    for (CTNode* child : children) {
+        if (child->g != node.g || child->conflicts.size() >= node.conflicts.size()) continue;
+        node.paths = child->paths;
+        node.conflicts = child->conflicts;
+        node.classified = false;
+        ++ctx_.stats().bypasses;
+        for (CTNode* c : children) c->release();
+        return true;
+    }
+    return false;
+}
+
 void HighLevel::run(const std::vector<Constraint>& root_constraints) {
     Stats& stats = ctx_.stats();
     CTNode* root = make_root(root_constraints);
@@ -222,10 +248,16 @@ void HighLevel::run(const std::vector<Constraint>& root_constraints) {
         if (limits.on_split) limits.on_split(*node, conflict, split);
         ++stats.split_on[static_cast<int>(conflict.cls)];
         ++stats.splits[split.rule->name];
+        std::vector<CTNode*> children;
         for (const std::vector<Constraint>& constraints : split.children) {
-            if (CTNode* child = make_child(*node, constraints, split.rule->name)) open.push(child);
+            if (CTNode* child = make_child(*node, constraints, split.rule->name)) children.push_back(child);
             if (ctx_.out_of_time()) return finish(SolveStatus::kTimeout);
         }
+        if (ctx_.config().bypass && adopt_bypass(*node, children)) {
+            open.push(node);
+            continue;
+        }
+        for (CTNode* child : children) open.push(child);
         node->release();
     }
     result_.reason = "the constraint tree was exhausted";

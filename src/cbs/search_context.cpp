@@ -2,7 +2,9 @@
 #include "cbs/search_context.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
+#include <cstring>
 
 #include "cbs/classification.hpp"
 #include "reasoning/corridor.hpp"
@@ -61,6 +63,17 @@ std::vector<Constraint> SearchContext::constraints_of(const CTNode& node, int ag
     return out;
 }
 
+std::string SearchContext::constraint_signature(const CTNode& node, int agent) const {
+    std::vector<std::array<int, 5>> parts;
+    for (const Constraint& c : constraints_of(node, agent))
+        parts.push_back({static_cast<int>(c.kind), c.cell, c.cell2, c.t, c.t2});
+    std::sort(parts.begin(), parts.end());
+    parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+    std::string out(parts.size() * sizeof(parts[0]), '\0');
+    if (!parts.empty()) std::memcpy(out.data(), parts.data(), out.size());
+    return out;
+}
+
 bool SearchContext::has_constraints(const CTNode& node, int agent) const {
     for (const CTNode* n = &node; n != nullptr; n = n->parent) {
         for (const Constraint& c : n->constraints) {
@@ -104,13 +117,28 @@ std::optional<Path> SearchContext::plan(const CTNode& node, int agent,
 const Mdd& SearchContext::mdd(CTNode& node, int agent) {
     if (!node.mdds[agent]) {
         PhaseTimer timer(stats_.time_mdd_s);
-        const ConstraintTable table = table_for(node, agent);
         const int cost = path_cost(node.path(agent), instance_.goals[agent]);
-        node.mdds[agent] = std::make_shared<const Mdd>(
-            Mdd::build(instance_.grid, instance_.starts[agent], instance_.goals[agent], cost,
-                       distances_.of(agent), table));
-        ++stats_.mdds_built;
-        assert(!node.mdds[agent]->empty());
+        std::string key = constraint_signature(node, agent);
+        for (int x : {agent, cost}) key.append(reinterpret_cast<const char*>(&x), sizeof x);
+        if (auto it = mdd_cache_.find(key); it != mdd_cache_.end()) {
+            node.mdds[agent] = it->second;
+            ++stats_.mdd_cache_hits;
+        } else {
+            const ConstraintTable table = table_for(node, agent);
+            node.mdds[agent] = std::make_shared<const Mdd>(
+                Mdd::build(instance_.grid, instance_.starts[agent], instance_.goals[agent], cost,
+                           distances_.of(agent), table));
+            ++stats_.mdds_built;
+            assert(!node.mdds[agent]->empty());
+            // Bounded: past about 8 million MDD nodes the cache starts over.
+            constexpr long long kCacheLimit = 8'000'000;
+            mdd_cache_size_ += node.mdds[agent]->size();
+            if (mdd_cache_size_ > kCacheLimit) {
+                mdd_cache_.clear();
+                mdd_cache_size_ = node.mdds[agent]->size();
+            }
+            mdd_cache_.emplace(std::move(key), node.mdds[agent]);
+        }
     }
     return *node.mdds[agent];
 }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -39,13 +40,18 @@ public:
     // The constraints on `agent` at `node` as a list (those on the agent itself, and
     // the goal cells of other agents that length constraints reserve, as ranges).
     std::vector<Constraint> constraints_of(const CTNode& node, int agent) const;
+    // constraints_of(node, agent) in a canonical form (sorted, as bytes): equal
+    // signatures mean equal constraints, hence the same optimal cost and MDD.
+    std::string constraint_signature(const CTNode& node, int agent) const;
     // Does `node` (or an ancestor) constrain `agent` at all?
     bool has_constraints(const CTNode& node, int agent) const;
     // An optimal path for `agent` under `node`'s constraints plus `extra`, ties broken
     // toward fewer conflicts with the other paths of `node`.
     std::optional<Path> plan(const CTNode& node, int agent, const std::vector<Constraint>& extra = {},
                              int min_cost = 0);
-    // The MDD of `agent` at its current cost in `node` (built on first use).
+    // The MDD of `agent` at its current cost in `node` (built on first use, or taken
+    // from the solve's cache of MDDs by agent, constraints and cost: the same
+    // constraints recur across the tree).
     const Mdd& mdd(CTNode& node, int agent);
     // Recomputes node.conflicts for the given agents against all others, keeping the
     // parent's conflicts between untouched agents (incremental detection).
@@ -70,6 +76,8 @@ private:
     Stats& stats_;
     std::chrono::steady_clock::time_point start_;
     std::unordered_map<std::uint64_t, int> distance_memo_;
+    std::unordered_map<std::string, MddPtr> mdd_cache_;
+    long long mdd_cache_size_ = 0;                            // MDD nodes held by the cache
     ConflictAvoidanceTable avoid_;  // of the paths in avoid_paths_
     std::vector<std::shared_ptr<const Path>> avoid_paths_;    // per agent, null if absent
     static inline const std::shared_ptr<const Path> kNoPath{};

@@ -17,6 +17,7 @@ std::string SolverConfig::name() const {
     if (corridor) suffix += 'c';
     if (target) suffix += 't';
     std::string out = suffix.empty() ? base : base + "+" + suffix;
+    if (bypass != prioritize_conflicts) out += bypass ? "!bp" : "!no-bp";
     if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
     switch (unsafe) {
         case UnsafeSplit::kNone: break;
@@ -63,8 +64,13 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
         // The reasoning modules need the MDD classification of ICBS.
         if (!config.prioritize_conflicts) return std::nullopt;
     }
+    config.bypass = config.prioritize_conflicts;
     for (std::string_view tag : tags) {
-        if (tag == "full-id" && config.head_on) {
+        if (tag == "no-bp" && config.prioritize_conflicts) {
+            config.bypass = false;
+        } else if (tag == "bp" && !config.prioritize_conflicts) {
+            config.bypass = true;
+        } else if (tag == "full-id" && config.head_on) {
             config.head_on_identification = HeadOnIdentification::kFull;
         } else if (tag == "unsafe:lemma4-as-printed" && config.head_on) {
             config.unsafe = UnsafeSplit::kHeadOnVertexAsPrinted;

@@ -34,6 +34,11 @@ struct SolverConfig {
     bool rectangle = false;
     bool corridor = false;
     bool target = false;
+    // Bypass (Boyarski et al. 2015, part of ICBS): a child with the parent's cost and
+    // fewer conflicts gives its paths to the parent instead of being added. On for the
+    // ICBS family (ICBS, CG, DG, WDG, as in CBSH2-RTC); "!no-bp" turns it off, "!bp"
+    // turns it on for CBS.
+    bool bypass = false;
     HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
     UnsafeSplit unsafe = UnsafeSplit::kNone;
     // Node limit of WDG's two-agent CBS; past it, the sub-search's lower bound is the
@@ -48,7 +53,7 @@ struct SolverConfig {
 };
 
 // Parses a variant name; nullopt with no side effects if it is not one. Accepts the
-// suffix letters in any order and the tags "!full-id", "!unsafe:lemma4-as-printed",
+// suffix letters in any order and the tags "!no-bp", "!bp", "!full-id", "!unsafe:lemma4-as-printed",
 // "!unsafe:no-additional-nodes", "!unsafe:dropped-constraint".
 std::optional<SolverConfig> config_from_name(std::string_view name);
 

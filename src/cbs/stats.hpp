@@ -17,6 +17,7 @@ struct Stats {
     long long ll_generated = 0;
     long long ll_calls = 0;
     long long mdds_built = 0;
+    long long mdd_cache_hits = 0;   // MDDs taken from the solve's cache instead of built
     double time_low_level_s = 0;
     double time_mdd_s = 0;
     double time_conflicts_s = 0;   // detection and classification
@@ -35,6 +36,7 @@ struct Stats {
     long long head_on_replans = 0;   // condition (3) checks done by replanning
     long long head_on_skipped = 0;   // condition (3) granted by the Section 3.3 acceleration
     long long wdg_pair_solves = 0;   // two-agent sub-problems solved for WDG weights
+    long long bypasses = 0;          // expansions that adopted a child's paths instead
     long long peak_memory_bytes = 0;
 };
 

@@ -52,24 +52,6 @@ bool is_cardinal(ConflictClass c) {
            c == ConflictClass::kHeadOn;
 }
 
-// The constraints on `agent` at `node`, as a canonical string (sorted): with the
-// agent, it determines the agent's optimal cost and MDD.
-std::string signature(const SearchContext& ctx, const CTNode& node, int agent) {
-    std::vector<std::string> parts;
-    for (const Constraint& c : ctx.constraints_of(node, agent)) {
-        std::string part;
-        for (int x : {static_cast<int>(c.kind), c.cell, c.cell2, c.t, c.t2}) {
-            part += std::to_string(x);
-            part += ',';
-        }
-        parts.push_back(std::move(part));
-    }
-    std::sort(parts.begin(), parts.end());
-    std::string key;
-    for (const std::string& p : parts) key += p + ';';
-    return key;
-}
-
 }  // namespace
 
 int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry) {
@@ -137,14 +119,15 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node) {
     std::unordered_map<int, std::string> signatures;
     auto signature_of = [&](int a) -> const std::string& {
         auto it = signatures.find(a);
-        if (it == signatures.end()) it = signatures.emplace(a, signature(ctx, node, a)).first;
+        if (it == signatures.end()) it = signatures.emplace(a, ctx.constraint_signature(node, a)).first;
         return it->second;
     };
     std::vector<std::pair<int, int>> dependent;
     std::vector<PairEntry*> entries;
     for (const auto& p : pairs) {
-        const std::string key = std::to_string(p.first) + '/' + std::to_string(p.second) + ':' +
-                                signature_of(p.first) + '|' + signature_of(p.second);
+        const std::string& s1 = signature_of(p.first);
+        const std::string key = std::to_string(p.first) + '/' + std::to_string(p.second) + '/' +
+                                std::to_string(s1.size()) + ':' + s1 + signature_of(p.second);
         PairEntry& entry = memo_[key];  // references into an unordered_map stay valid
         if (cardinal_pairs.count(p)) {
             entry.dependent = 1;  // a cardinal conflict: the MDDs are incompatible

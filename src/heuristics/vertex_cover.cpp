@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 #include <numeric>
+#include <optional>
 
 namespace hocbs {
 
@@ -97,8 +98,96 @@ int minimum_vertex_cover(int n, const std::vector<std::pair<int, int>>& edges) {
     return total;
 }
 
-int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
-                                  int exact_component_limit) {
+namespace {
+
+// A lower bound on the weighted cover of the vertices >= from (in `order`), given
+// that each still needs x_w >= need[w]: the needs, plus, over a greedy matching of
+// the edges among those vertices, what each matched edge still misses (matched edges
+// are vertex-disjoint, so their shortfalls add up).
+int residual_bound(int from, const std::vector<int>& need, const std::vector<WeightedEdge>& by_weight,
+                   std::vector<char>& used) {
+    const int m = static_cast<int>(need.size());
+    int bound = 0;
+    for (int w = from; w < m; ++w) bound += need[w];
+    std::fill(used.begin(), used.end(), 0);
+    for (const WeightedEdge& e : by_weight) {  // heaviest first
+        if (e.u < from || e.v < from || used[e.u] || used[e.v]) continue;
+        const int miss = e.weight - need[e.u] - need[e.v];
+        if (miss <= 0) continue;
+        used[e.u] = used[e.v] = 1;
+        bound += miss;
+    }
+    return bound;
+}
+
+// Exact minimum weighted vertex cover of one component (vertices 0..m-1) by branch
+// and bound; nullopt when the step budget runs out first.
+std::optional<int> wmvc_component(int m, std::vector<WeightedEdge> local, long long budget) {
+    // Heaviest vertices first: their values decide the most.
+    std::vector<int> load(m, 0);
+    for (const WeightedEdge& e : local) load[e.u] += e.weight, load[e.v] += e.weight;
+    std::vector<int> order(m);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return load[a] > load[b]; });
+    std::vector<int> rank(m);
+    for (int i = 0; i < m; ++i) rank[order[i]] = i;
+    for (WeightedEdge& e : local) {
+        e.u = rank[e.u];
+        e.v = rank[e.v];
+        if (e.u > e.v) std::swap(e.u, e.v);
+    }
+    std::vector<WeightedEdge> by_weight = local;
+    std::stable_sort(by_weight.begin(), by_weight.end(),
+                     [](const WeightedEdge& a, const WeightedEdge& b) { return a.weight > b.weight; });
+    std::vector<std::vector<std::pair<int, int>>> earlier(m), later(m);  // (other, weight)
+    for (const WeightedEdge& e : local) {
+        later[e.u].emplace_back(e.v, e.weight);
+        earlier[e.v].emplace_back(e.u, e.weight);
+    }
+    // Upper bound to start from: every vertex at its heaviest edge.
+    int best = 0;
+    for (int v = 0; v < m; ++v) {
+        int mx = 0;
+        for (auto [w, wt] : earlier[v]) mx = std::max(mx, wt);
+        for (auto [w, wt] : later[v]) mx = std::max(mx, wt);
+        best += mx;
+    }
+    std::vector<int> x(m, 0), need(m, 0);
+    std::vector<char> used(m, 0);
+    bool exhausted = false;
+    std::function<void(int, int)> assign = [&](int v, int sum) {
+        if (exhausted || --budget < 0) {
+            exhausted = true;
+            return;
+        }
+        if (v == m) {
+            best = std::min(best, sum);
+            return;
+        }
+        for (int w = v; w < m; ++w) {
+            need[w] = 0;
+            for (auto [u, wt] : earlier[w])
+                if (u < v) need[w] = std::max(need[w], wt - x[u]);
+        }
+        if (sum + residual_bound(v, need, by_weight, used) >= best) return;
+        // x_v never needs to exceed the larger of its need and its heaviest later edge.
+        int top = need[v];
+        for (auto [w, wt] : later[v]) top = std::max(top, wt);
+        const int lo = need[v];
+        for (int value = top; value >= lo && !exhausted; --value) {
+            x[v] = value;
+            assign(v + 1, sum + value);
+        }
+        x[v] = 0;
+    };
+    assign(0, 0);
+    if (exhausted) return std::nullopt;
+    return best;
+}
+
+}  // namespace
+
+int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges, long long step_budget) {
     std::vector<std::pair<int, int>> plain;
     for (const WeightedEdge& e : edges) plain.emplace_back(e.u, e.v);
     int total = 0;
@@ -110,55 +199,17 @@ int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
         for (const WeightedEdge& e : edges) {
             if (index[e.u] >= 0 && e.u != e.v) local.push_back({index[e.u], index[e.v], e.weight});
         }
-        if (m > exact_component_limit) {
-            // Admissible fallback: greedy matching by weight.
-            std::sort(local.begin(), local.end(),
-                      [](const WeightedEdge& a, const WeightedEdge& b) { return a.weight > b.weight; });
-            std::vector<char> used(m, 0);
-            for (const WeightedEdge& e : local) {
-                if (used[e.u] || used[e.v]) continue;
-                used[e.u] = used[e.v] = 1;
-                total += e.weight;
-            }
+        if (const std::optional<int> exact = wmvc_component(m, local, step_budget)) {
+            total += *exact;
             continue;
         }
-        // Exact: assign values vertex by vertex. x_v is at least what the edges to
-        // already-assigned vertices still miss, and never needs to exceed the larger
-        // of that and its heaviest edge to a later vertex.
-        std::vector<std::vector<std::pair<int, int>>> inc(m);  // (other, weight)
-        int greedy = 0;
-        for (const WeightedEdge& e : local) {
-            inc[e.u].emplace_back(e.v, e.weight);
-            inc[e.v].emplace_back(e.u, e.weight);
-        }
-        for (int v = 0; v < m; ++v) {
-            int mx = 0;
-            for (auto [w, wt] : inc[v]) mx = std::max(mx, wt);
-            greedy += mx;
-        }
-        int best = greedy;
-        std::vector<int> x(m, 0);
-        std::function<void(int, int)> assign = [&](int v, int sum) {
-            if (sum >= best) return;
-            if (v == m) {
-                best = sum;
-                return;
-            }
-            // Lower bound on x_v: edges to already-assigned vertices must be covered.
-            int need = 0;
-            for (auto [w, wt] : inc[v])
-                if (w < v) need = std::max(need, wt - x[w]);
-            int top = need;
-            for (auto [w, wt] : inc[v])
-                if (w > v) top = std::max(top, wt);
-            for (int value = need; value <= top; ++value) {
-                x[v] = value;
-                assign(v + 1, sum + value);
-            }
-            x[v] = 0;
-        };
-        assign(0, 0);
-        total += best;
+        // Out of budget: the root bound (a weighted matching), admissible.
+        std::vector<WeightedEdge> by_weight = local;
+        std::stable_sort(by_weight.begin(), by_weight.end(),
+                         [](const WeightedEdge& a, const WeightedEdge& b) { return a.weight > b.weight; });
+        std::vector<int> need(m, 0);
+        std::vector<char> used(m, 0);
+        total += residual_bound(0, need, by_weight, used);
     }
     return total;
 }

@@ -18,11 +18,13 @@ struct WeightedEdge {
 // branch and bound per connected component).
 int minimum_vertex_cover(int n, const std::vector<std::pair<int, int>>& edges);
 
-// Exact minimum edge-weighted vertex cover for components of at most
-// `exact_component_limit` vertices; a larger component contributes the weight of a
-// greedy maximum-weight matching instead (vertex-disjoint edges each need their own
-// weight, so the value stays a lower bound, i.e. admissible).
+// Exact minimum edge-weighted vertex cover, per connected component, by branch and
+// bound (vertices heaviest first, bounded below by the vertices' remaining needs plus
+// a greedy weighted matching of the rest). A component whose search takes more than
+// `step_budget` steps contributes its root bound (the greedy weighted matching)
+// instead: vertex-disjoint edges each need their own weight, so the value stays a
+// lower bound, i.e. admissible.
 int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
-                                  int exact_component_limit = 12);
+                                  long long step_budget = 200000);
 
 }  // namespace hocbs

@@ -45,6 +45,8 @@ nlohmann::json result_to_json(const Result& r, const Instance& instance) {
         {"head_on_replans", s.head_on_replans},
         {"head_on_skipped", s.head_on_skipped},
         {"wdg_pair_solves", s.wdg_pair_solves},
+        {"bypasses", s.bypasses},
+        {"mdd_cache_hits", s.mdd_cache_hits},
         {"peak_memory_bytes", s.peak_memory_bytes},
     };
     json out = {

@@ -150,6 +150,23 @@ std::vector<Cell> Mdd::successors(Cell v, int t) const {
     return out;
 }
 
+bool Mdd::unchanged_by(const Constraint& c) const {
+    if (empty()) return false;
+    switch (c.kind) {
+        case ConstraintKind::kVertex: return !contains(c.cell, c.t);
+        case ConstraintKind::kEdge: return !has_move(c.cell, c.cell2, c.t);
+        case ConstraintKind::kRange: {
+            // Past cost + 1 every level is the goal's, as at cost + 1.
+            const int last = std::min<long long>(c.t2, static_cast<long long>(cost_) + 1);
+            for (int t = std::max(0, c.t); t <= last; ++t) {
+                if (contains(c.cell, t)) return false;
+            }
+            return true;
+        }
+        default: return false;
+    }
+}
+
 long long Mdd::size() const {
     long long n = 0;
     for (const auto& l : levels_) n += static_cast<long long>(l.size());

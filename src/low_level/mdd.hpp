@@ -51,6 +51,10 @@ public:
     // the cost. Times after `cost` (the agent waiting at its goal) are not considered.
     template <class Blocked>
     bool every_path_hits(Blocked blocked) const;
+    // True when adding constraint c (on this agent) provably leaves the MDD as it is:
+    // a vertex, edge or range exclusion that no node or move of the MDD violates.
+    // False (conservatively) for every other kind.
+    bool unchanged_by(const Constraint& c) const;
     // Number of MDD nodes.
     long long size() const;
 

@@ -3,8 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
-#include <queue>
-#include <unordered_map>
+#include <cstdint>
 
 #include "core/distance_table.hpp"
 
@@ -21,6 +20,67 @@ struct Node {
     bool waited_at_goal;
     bool closed = false;
     bool stale = false;
+};
+
+// State key -> node index, open addressing with generation stamps so that clearing
+// between searches costs nothing (one per thread, reused by every search).
+class StateIndex {
+public:
+    void clear() {
+        if (++generation_ == 0) {  // wrapped: wipe the stamps once
+            std::fill(stamp_.begin(), stamp_.end(), 0);
+            generation_ = 1;
+        }
+        size_ = 0;
+    }
+    // The slot of `key`: its value (node index) if present, else -1 and a slot to fill.
+    int* find_or_slot(std::uint64_t key, bool& present) {
+        if (2 * (size_ + 1) > stamp_.size()) grow();
+        std::size_t i = hash(key) & (stamp_.size() - 1);
+        while (stamp_[i] == generation_) {
+            if (keys_[i] == key) {
+                present = true;
+                return &values_[i];
+            }
+            i = (i + 1) & (stamp_.size() - 1);
+        }
+        present = false;
+        stamp_[i] = generation_;
+        keys_[i] = key;
+        ++size_;
+        return &values_[i];
+    }
+
+private:
+    static std::size_t hash(std::uint64_t x) {
+        x ^= x >> 33;
+        x *= 0xFF51AFD7ED558CCDULL;
+        x ^= x >> 33;
+        return static_cast<std::size_t>(x);
+    }
+    void grow() {
+        const std::size_t capacity = std::max<std::size_t>(1024, 2 * stamp_.size());
+        std::vector<std::uint64_t> keys(capacity);
+        std::vector<int> values(capacity);
+        std::vector<std::uint32_t> stamp(capacity, 0);
+        for (std::size_t i = 0; i < stamp_.size(); ++i) {
+            if (stamp_[i] != generation_) continue;
+            std::size_t j = hash(keys_[i]) & (capacity - 1);
+            while (stamp[j] == 1) j = (j + 1) & (capacity - 1);
+            stamp[j] = 1;
+            keys[j] = keys_[i];
+            values[j] = values_[i];
+        }
+        keys_.swap(keys);
+        values_.swap(values);
+        stamp_.swap(stamp);
+        generation_ = 1;
+    }
+    std::vector<std::uint64_t> keys_;
+    std::vector<int> values_;
+    std::vector<std::uint32_t> stamp_;
+    std::uint32_t generation_ = 1;
+    std::size_t size_ = 0;
 };
 
 }  // namespace
@@ -50,9 +110,14 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
                static_cast<std::uint64_t>(waited);
     };
 
-    std::vector<Node> nodes;
-    nodes.reserve(1024);
-    auto worse = [&nodes](int a, int b) {  // priority-queue order: true if a after b
+    // Scratch reused across searches on this thread (no allocation once warm).
+    thread_local std::vector<Node> nodes;
+    thread_local std::vector<int> heap;
+    thread_local StateIndex seen;
+    nodes.clear();
+    heap.clear();
+    seen.clear();
+    auto worse = [](int a, int b) {  // heap order: true if a after b
         const Node& x = nodes[a];
         const Node& y = nodes[b];
         if (x.f != y.f) return x.f > y.f;
@@ -60,28 +125,29 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
         if (x.t != y.t) return x.t < y.t;  // deeper first
         return a > b;                      // older first
     };
-    std::priority_queue<int, std::vector<int>, decltype(worse)> open(worse);
-    std::unordered_map<std::uint64_t, int> seen;
 
     auto push = [&](Cell c, int t, int conflicts, int parent, bool waited) {
-        const std::uint64_t k = state_key(c, t, waited);
-        if (auto it = seen.find(k); it != seen.end()) {
-            Node& old = nodes[it->second];
+        bool present = false;
+        int* slot = seen.find_or_slot(state_key(c, t, waited), present);
+        if (present) {
+            Node& old = nodes[*slot];
             if (old.closed || old.t < t || (old.t == t && old.conflicts <= conflicts)) return;
             old.stale = true;
         }
         const int f = std::max(t + heuristic(c, t), req.min_cost);
         nodes.push_back({c, t, f, conflicts, parent, waited});
         const int id = static_cast<int>(nodes.size()) - 1;
-        seen[k] = id;
-        open.push(id);
+        *slot = id;
+        heap.push_back(id);
+        std::push_heap(heap.begin(), heap.end(), worse);
         ++stats.generated;
     };
 
     push(req.start, 0, 0, -1, false);
-    while (!open.empty()) {
-        const int id = open.top();
-        open.pop();
+    while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), worse);
+        const int id = heap.back();
+        heap.pop_back();
         if (nodes[id].stale) continue;
         nodes[id].closed = true;
         const Node cur = nodes[id];

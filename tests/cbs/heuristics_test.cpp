@@ -1,6 +1,8 @@
 // CBSH heuristics: the vertex-cover solvers against brute force, and admissibility of
 // CG, DG and WDG at the root as a property (h(root) <= optimal SOC - root SOC, with
 // the optimum from the independent oracle).
+#include <functional>
+
 #include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
@@ -44,7 +46,51 @@ TEST_CASE("vertex cover: exact solvers agree with brute force on random small gr
         }
         RC_ASSERT(minimum_weighted_vertex_cover(n, weighted) == best_w);
         // The fallback for big components stays a lower bound.
-        RC_ASSERT(minimum_weighted_vertex_cover(n, weighted, 1) <= best_w);
+        RC_ASSERT(minimum_weighted_vertex_cover(n, weighted, /*step_budget=*/1) <= best_w);
+    });
+}
+
+namespace {
+// Reference: the plain enumeration (each x_v from what earlier edges still miss up to
+// its heaviest later edge), no bounds: slow, obviously exact.
+int reference_wmvc(int n, const std::vector<WeightedEdge>& edges) {
+    std::vector<std::vector<std::pair<int, int>>> inc(n);
+    for (const WeightedEdge& e : edges) inc[e.u].emplace_back(e.v, e.weight), inc[e.v].emplace_back(e.u, e.weight);
+    std::vector<int> x(n, 0);
+    int best = 1 << 30;
+    std::function<void(int, int)> go = [&](int v, int sum) {
+        if (sum >= best) return;
+        if (v == n) {
+            best = sum;
+            return;
+        }
+        int need = 0, top = 0;
+        for (auto [w, wt] : inc[v]) {
+            if (w < v) need = std::max(need, wt - x[w]);
+            else top = std::max(top, wt);
+        }
+        for (int value = need; value <= std::max(need, top); ++value) {
+            x[v] = value;
+            go(v + 1, sum + value);
+        }
+        x[v] = 0;
+    };
+    go(0, 0);
+    return best;
+}
+}  // namespace
+
+TEST_CASE("vertex cover: the weighted branch and bound agrees with plain enumeration on bigger graphs") {
+    rc::prop("exact on graphs of up to 11 vertices, weights up to 6; the budget fallback is a lower bound", [] {
+        const int n = *rc::gen::inRange(2, 12);
+        const int density = *rc::gen::inRange(10, 70);
+        std::vector<WeightedEdge> edges;
+        for (int u = 0; u < n; ++u)
+            for (int v = u + 1; v < n; ++v)
+                if (*rc::gen::inRange(0, 100) < density) edges.push_back({u, v, *rc::gen::inRange(1, 7)});
+        const int exact = reference_wmvc(n, edges);
+        RC_ASSERT(minimum_weighted_vertex_cover(n, edges, 1LL << 40) == exact);
+        for (long long budget : {1LL, 10LL, 100LL}) RC_ASSERT(minimum_weighted_vertex_cover(n, edges, budget) <= exact);
     });
 }
 
