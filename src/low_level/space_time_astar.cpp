@@ -112,18 +112,26 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
 
     // Scratch reused across searches on this thread (no allocation once warm).
     thread_local std::vector<Node> nodes;
-    thread_local std::vector<int> heap;
+    // The open list: a binary heap of (packed order key, node index), smallest first.
+    // The key orders by f, then fewer conflicts, then deeper (conflicts and depth
+    // saturate, which only coarsens ties); equal keys go older first.
+    struct Entry {
+        std::uint64_t key;
+        int id;
+    };
+    thread_local std::vector<Entry> heap;
     thread_local StateIndex seen;
     nodes.clear();
     heap.clear();
     seen.clear();
-    auto worse = [](int a, int b) {  // heap order: true if a after b
-        const Node& x = nodes[a];
-        const Node& y = nodes[b];
-        if (x.f != y.f) return x.f > y.f;
-        if (x.conflicts != y.conflicts) return x.conflicts > y.conflicts;
-        if (x.t != y.t) return x.t < y.t;  // deeper first
-        return a > b;                      // older first
+    auto after = [](const Entry& a, const Entry& b) {  // heap order: true if a after b
+        return a.key != b.key ? a.key > b.key : a.id > b.id;
+    };
+    auto order_key = [](int f, int conflicts, int t) {
+        constexpr std::uint64_t kConflictMax = (1U << 20) - 1, kDepthMax = (1U << 24) - 1;
+        const std::uint64_t c = std::min<std::uint64_t>(static_cast<std::uint64_t>(conflicts), kConflictMax);
+        const std::uint64_t d = kDepthMax - std::min<std::uint64_t>(static_cast<std::uint64_t>(t), kDepthMax);
+        return (static_cast<std::uint64_t>(f) << 44) | (c << 24) | d;
     };
 
     auto push = [&](Cell c, int t, int conflicts, int parent, bool waited) {
@@ -138,15 +146,15 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
         nodes.push_back({c, t, f, conflicts, parent, waited});
         const int id = static_cast<int>(nodes.size()) - 1;
         *slot = id;
-        heap.push_back(id);
-        std::push_heap(heap.begin(), heap.end(), worse);
+        heap.push_back({order_key(f, conflicts, t), id});
+        std::push_heap(heap.begin(), heap.end(), after);
         ++stats.generated;
     };
 
     push(req.start, 0, 0, -1, false);
     while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), worse);
-        const int id = heap.back();
+        std::pop_heap(heap.begin(), heap.end(), after);
+        const int id = heap.back().id;
         heap.pop_back();
         if (nodes[id].stale) continue;
         nodes[id].closed = true;
