@@ -144,4 +144,47 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK_FALSE(config_from_name("ICBS+hh"));
     CHECK_FALSE(config_from_name("CBS+h"));  // reasoning needs ICBS's classification
     CHECK(config_from_name("CBS!unsafe:dropped-constraint")->is_unsafe());
+    // Bypass: on in the ICBS family, a tag switches it.
+    CHECK_FALSE(config_from_name("CBS")->bypass);
+    CHECK(config_from_name("WDG+hr")->bypass);
+    CHECK_FALSE(config_from_name("WDG+hr!no-bp")->bypass);
+    CHECK(config_from_name("WDG+hr!no-bp")->name() == "WDG+hr!no-bp");
+    CHECK(config_from_name("CBS!bp")->bypass);
+    CHECK(config_from_name("CBS!bp")->name() == "CBS!bp");
+    CHECK_FALSE(config_from_name("CBS!no-bp"));
+    CHECK_FALSE(config_from_name("ICBS!bp"));
+}
+
+TEST_CASE("bypass: adopts equal-cost children with fewer conflicts, and stays optimal") {
+    // Every placement of two agents on an open 3x3 grid: the root
+    // plans agents in order, each avoiding only the ones before it, so a later agent
+    // may be boxed in by an earlier one that has equal-cost detours; replanning the
+    // earlier one (with everyone's paths to avoid) is such a child. With and without
+    // bypass the optimum is the same, and bypass happens.
+    Instance inst;
+    inst.grid = Grid(3, 3, std::vector<bool>(9, false));
+    long long bypasses = 0;
+    int instances = 0;
+    for (Cell s0 = 0; s0 < 9; ++s0)
+        for (Cell g0 = 0; g0 < 9; ++g0)
+            for (Cell s1 = 0; s1 < 9; ++s1)
+                for (Cell g1 = 0; g1 < 9; ++g1) {
+                    if (s0 == s1 || g0 == g1 || s0 == g0 || s1 == g1) continue;
+                    inst.starts = {s0, s1};
+                    inst.goals = {g0, g1};
+                    for (const char* name : {"ICBS", "WDG+rct"}) {
+                        const Result with = solve(inst, *config_from_name(name), {});
+                        const Result without = solve(inst, *config_from_name(std::string(name) + "!no-bp"), {});
+                        REQUIRE(with.status == without.status);
+                        REQUIRE(with.soc == without.soc);
+                        REQUIRE(without.stats.bypasses == 0);
+                        bypasses += with.stats.bypasses;
+                    }
+                    const Result cbs_bp = solve(inst, *config_from_name("CBS!bp"), {});
+                    REQUIRE(cbs_bp.soc == solve(inst, *config_from_name("CBS"), {}).soc);
+                    bypasses += cbs_bp.stats.bypasses;
+                    ++instances;
+                }
+    CHECK(instances > 1000);
+    CHECK(bypasses > 0);
 }

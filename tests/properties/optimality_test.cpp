@@ -16,12 +16,15 @@ using namespace hocbs;
 namespace {
 
 // Every variant of the table, plus the full head-on identification on the two
-// variants that differ most (with and without a heuristic); that the acceleration
+// variants that differ most (with and without a heuristic), and bypass switched; that the acceleration
 // gives the same classes everywhere is its own property (theorem1_test.cpp).
 std::vector<std::string> variants_under_test() {
     std::vector<std::string> names = variant_names();
     names.push_back("ICBS+h!full-id");
     names.push_back("WDG+h!full-id");
+    // Without bypass (on in the whole ICBS family), and with it on plain CBS.
+    names.push_back("WDG+hrct!no-bp");
+    names.push_back("CBS!bp");
     return names;
 }
 
@@ -112,9 +115,25 @@ TEST_CASE("properties: every variant is optimal and complete on tiny grids (vs t
 // lower bound: every variant stops at the limit there), so here a stop at the node
 // limit (2,000: stalled WDG searches are what costs time under the sanitizers) is
 // allowed when the lower bound is sound; every answer must be optimal.
-TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle)") {
+// The slowest property (WDG's pair sub-searches on corridors): two ctest entries, half
+// of the variants each, so that the two cores share it.
+namespace {
+std::vector<std::string> half_of_the_variants(int which) {
+    std::vector<std::string> half;  // every other one: the slow WDG variants are adjacent
+    const std::vector<std::string> all = variants_under_test();
+    for (std::size_t i = static_cast<std::size_t>(which); i < all.size(); i += 2) half.push_back(all[i]);
+    return half;
+}
+}  // namespace
+
+TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle), first half") {
     rc::prop("corridors with side pockets",
-             optimality_property(variants_under_test(), test::corridor_with_pockets(), 2000, false));
+             optimality_property(half_of_the_variants(0), test::corridor_with_pockets(), 2000, false));
+}
+
+TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle), second half") {
+    rc::prop("corridors with side pockets",
+             optimality_property(half_of_the_variants(1), test::corridor_with_pockets(), 2000, false));
 }
 
 // With 4-5 agents a variant may stop at the node limit with a sound lower bound; every
