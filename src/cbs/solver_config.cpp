@@ -18,6 +18,7 @@ std::string SolverConfig::name() const {
     if (target) suffix += 't';
     std::string out = suffix.empty() ? base : base + "+" + suffix;
     if (bypass != prioritize_conflicts) out += bypass ? "!bp" : "!no-bp";
+    if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded) out += "!rect-late";
     if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
     switch (unsafe) {
         case UnsafeSplit::kNone: break;
@@ -70,6 +71,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
             config.bypass = false;
         } else if (tag == "bp" && !config.prioritize_conflicts) {
             config.bypass = true;
+        } else if (tag == "rect-late" && config.rectangle) {
+            config.rectangle_late_entrances = true;
         } else if (tag == "full-id" && config.head_on) {
             config.head_on_identification = HeadOnIdentification::kFull;
         } else if (tag == "unsafe:lemma4-as-printed" && config.head_on) {
@@ -78,6 +81,7 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
             config.unsafe = UnsafeSplit::kVertexWithoutAdditionalNodes;
         } else if (tag == "unsafe:rectangle-unguarded" && config.rectangle) {
             config.unsafe = UnsafeSplit::kRectangleUnguarded;
+            config.rectangle_late_entrances = true;  // what the guard is about
         } else if (tag == "unsafe:dropped-constraint") {
             config.unsafe = UnsafeSplit::kDroppedConstraint;
         } else {

@@ -39,6 +39,10 @@ struct SolverConfig {
     // ICBS family (ICBS, CG, DG, WDG, as in CBSH2-RTC); "!no-bp" turns it off, "!bp"
     // turns it on for CBS.
     bool bypass = false;
+    // Rectangle reasoning also on segments that enter after time 0 (with the entrance
+    // guard, up to four children; tag "!rect-late"). Off by default: on movingai-100 the
+    // extra children cost more nodes than the rectangles save (docs/RESULTS.md).
+    bool rectangle_late_entrances = false;
     HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
     UnsafeSplit unsafe = UnsafeSplit::kNone;
     // Node limit of WDG's two-agent CBS; past it, the sub-search's lower bound is the
@@ -53,7 +57,7 @@ struct SolverConfig {
 };
 
 // Parses a variant name; nullopt with no side effects if it is not one. Accepts the
-// suffix letters in any order and the tags "!no-bp", "!bp", "!full-id", "!unsafe:lemma4-as-printed",
+// suffix letters in any order and the tags "!no-bp", "!bp", "!rect-late", "!full-id", "!unsafe:lemma4-as-printed",
 // "!unsafe:no-additional-nodes", "!unsafe:dropped-constraint".
 std::optional<SolverConfig> config_from_name(std::string_view name);
 

@@ -37,12 +37,6 @@ bool Grid::adjacent(Cell a, Cell b) const {
     return false;
 }
 
-int Grid::manhattan(Cell a, Cell b) const {
-    const Point p = point(a);
-    const Point q = point(b);
-    return std::abs(p.x - q.x) + std::abs(p.y - q.y);
-}
-
 std::vector<Cell> Grid::free_cells() const {
     std::vector<Cell> cells;
     cells.reserve(num_free_);

@@ -45,7 +45,11 @@ public:
     // True when a and b are free and 4-adjacent (a cell is not adjacent to itself).
     bool adjacent(Cell a, Cell b) const;
     // Manhattan distance between two cells (a lower bound on the true distance).
-    int manhattan(Cell a, Cell b) const;
+    int manhattan(Cell a, Cell b) const {
+        const Point p = point(a);
+        const Point q = point(b);
+        return (p.x > q.x ? p.x - q.x : q.x - p.x) + (p.y > q.y ? p.y - q.y : q.y - p.y);
+    }
 
     // The free cells, in increasing id order.
     std::vector<Cell> free_cells() const;

@@ -49,12 +49,29 @@ int sign(int x) { return (x > 0) - (x < 0); }
 
 // The rectangle of entrance/exit pairs (s1, g1) for a1 and (s2, g2) for a2, if they
 // form one.
-std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, Candidate s1, Candidate g1,
-                                        Candidate s2, Candidate g2) {
-    if (grid.manhattan(s1.cell, g1.cell) != g1.t - s1.t) return std::nullopt;
-    if (grid.manhattan(s2.cell, g2.cell) != g2.t - s2.t) return std::nullopt;
-    const Point ps1 = grid.point(s1.cell), pg1 = grid.point(g1.cell);
-    const Point ps2 = grid.point(s2.cell), pg2 = grid.point(g2.cell);
+// An entrance/exit pair of one agent whose segment is Manhattan-optimal, with the
+// cells' coordinates.
+struct Segment {
+    Candidate s, g;
+    Point ps, pg;
+};
+
+std::vector<Segment> segments(const Grid& grid, const std::vector<Candidate>& S, const std::vector<Candidate>& G) {
+    std::vector<Segment> out;
+    for (const Candidate& s : S) {
+        const Point ps = grid.point(s.cell);
+        for (const Candidate& g : G) {
+            const Point pg = grid.point(g.cell);
+            if (std::abs(ps.x - pg.x) + std::abs(ps.y - pg.y) == g.t - s.t) out.push_back({s, g, ps, pg});
+        }
+    }
+    return out;
+}
+
+std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, const Segment& seg1,
+                                        const Segment& seg2) {
+    const Candidate s1 = seg1.s, g1 = seg1.g, s2 = seg2.s, g2 = seg2.g;
+    const Point ps1 = seg1.ps, pg1 = seg1.pg, ps2 = seg2.ps, pg2 = seg2.pg;
     // A quadrant direction (sx, sy) both segments are monotone in.
     const int dx1 = sign(pg1.x - ps1.x), dx2 = sign(pg2.x - ps2.x);
     const int dy1 = sign(pg1.y - ps1.y), dy2 = sign(pg2.y - ps2.y);
@@ -113,21 +130,31 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
     const Path& p2 = node.path(c.a2);
     // A rectangle needs both agents moving at the conflict (not parked at a goal).
     if (c.t > m1.cost() || c.t > m2.cost()) return std::nullopt;
-    const auto S1 = entrances(grid, p1, m1, c.u, c.t), G1 = exits(grid, p1, m1, c.u, c.t);
-    const auto S2 = entrances(grid, p2, m2, c.u, c.t), G2 = exits(grid, p2, m2, c.u, c.t);
+    // By default only segments from the start (time 0, two children); entrances after
+    // the start (the guarded split) with "!rect-late".
+    if (!ctx.config().rectangle_late_entrances &&
+        (grid.manhattan(p1[0], c.u) != c.t || grid.manhattan(p2[0], c.u) != c.t))
+        return std::nullopt;
+    auto entrances_of = [&](const Path& p, const Mdd& m) {
+        if (ctx.config().rectangle_late_entrances) return entrances(grid, p, m, c.u, c.t);
+        return std::vector<Candidate>{{p[0], 0}};
+    };
+    const auto S1 = entrances_of(p1, m1), G1 = exits(grid, p1, m1, c.u, c.t);
+    const auto S2 = entrances_of(p2, m2), G2 = exits(grid, p2, m2, c.u, c.t);
     std::optional<Rectangle> best;
     auto better = [](const Rectangle& x, const Rectangle& y) {
         if (x.num_children() != y.num_children()) return x.num_children() < y.num_children();
         return x.area > y.area;
     };
-    for (const Candidate& s1 : S1)
-        for (const Candidate& g1 : G1)
-            for (const Candidate& s2 : S2)
-                for (const Candidate& g2 : G2) {
-                    std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, s1, g1, s2, g2);
-                    // A one-cell box is just the vertex conflict itself.
-                    if (r && r->area > 1 && (!best || better(*r, *best))) best = r;
-                }
+    const std::vector<Segment> segs1 = segments(grid, S1, G1);
+    if (segs1.empty()) return std::nullopt;
+    const std::vector<Segment> segs2 = segments(grid, S2, G2);
+    for (const Segment& seg1 : segs1)
+        for (const Segment& seg2 : segs2) {
+            std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, seg1, seg2);
+            // A one-cell box is just the vertex conflict itself.
+            if (r && r->area > 1 && (!best || better(*r, *best))) best = r;
+        }
     return best;
 }
 

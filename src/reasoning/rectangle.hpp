@@ -27,6 +27,10 @@
 // child: if both pass their entrances in time, the crossing argument says one of them
 // misses its barrier. Every child raises an agent's cost (s_i and g_i are MDD
 // singletons, so every MDD path passes s_i and hits B_i), so the rectangle is cardinal.
+// By default (`+r`) only segments that start at the agents' start cells are used, so
+// every rectangle splits in two; the guarded split for later entrances is the tag
+// "!rect-late" (`WDG+r!rect-late`): on movingai-100 its extra children cost more CT
+// nodes than its rectangles save (docs/RESULTS.md).
 // Whether the unguarded two-child split ever loses a solution is open here: the
 // reproduction "+r!unsafe:rectangle-unguarded" lets the split audit
 // (tests/properties/reasoning_splits_test.cpp) look for a counterexample; none has

@@ -153,6 +153,10 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("CBS!bp")->name() == "CBS!bp");
     CHECK_FALSE(config_from_name("CBS!no-bp"));
     CHECK_FALSE(config_from_name("ICBS!bp"));
+    CHECK(config_from_name("WDG+r!rect-late")->rectangle_late_entrances);
+    CHECK(config_from_name("WDG+r!rect-late")->name() == "WDG+r!rect-late");
+    CHECK_FALSE(config_from_name("WDG+r")->rectangle_late_entrances);
+    CHECK_FALSE(config_from_name("WDG!rect-late"));
 }
 
 TEST_CASE("bypass: adopts equal-cost children with fewer conflicts, and stays optimal") {

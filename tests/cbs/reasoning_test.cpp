@@ -139,7 +139,7 @@ TEST_CASE("rectangle: +r reaches the optimum with far fewer CT nodes in open roo
     CHECK(plain.soc == opt);
 }
 
-TEST_CASE("rectangle: a segment after a detour gets the entrance-guarded split") {
+TEST_CASE("rectangle: a segment after a detour gets the entrance-guarded split (!rect-late)") {
     // a0 starts in a dead end open only downwards, facing away from its goal (6,0): its
     // first step goes to (1,3), from where it crosses the room up and right in step
     // with a1 going up from (3,6) to (4,0). The entrance (1,3) at t = 1 is a singleton
@@ -147,7 +147,7 @@ TEST_CASE("rectangle: a segment after a detour gets the entrance-guarded split")
     const Instance inst = test::make_instance(
         {"........", ".@......", "@.@.....", "........", "........", "........", "........"},
         {{{1, 2}, {6, 0}}, {{3, 6}, {4, 0}}});
-    const auto r = classified_root(inst, "ICBS+r");
+    const auto r = classified_root(inst, "ICBS+r!rect-late");
     const Conflict* rc = nullptr;
     for (const Conflict& c : r->node->conflicts)
         if (c.kind == ConflictKind::kRectangle) rc = &c;
@@ -174,7 +174,7 @@ TEST_CASE("rectangle: a segment after a detour gets the entrance-guarded split")
         CHECK(!path_satisfies(r->node->path(agent), table));
     }
     const long long opt = oracle_soc(inst);
-    for (const char* v : {"ICBS+r", "WDG+r", "WDG+hrct"}) {
+    for (const char* v : {"ICBS+r", "WDG+r", "WDG+hrct", "ICBS+r!rect-late", "WDG+hrct!rect-late"}) {
         INFO(v);
         const Result res = solve_checked(inst, v);
         REQUIRE(res.status == SolveStatus::kOptimal);

@@ -25,6 +25,8 @@ std::vector<std::string> variants_under_test() {
     // Without bypass (on in the whole ICBS family), and with it on plain CBS.
     names.push_back("WDG+hrct!no-bp");
     names.push_back("CBS!bp");
+    // Rectangles entering after the start (the entrance-guarded split).
+    names.push_back("WDG+hrct!rect-late");
     return names;
 }
 

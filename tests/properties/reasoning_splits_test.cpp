@@ -176,7 +176,7 @@ rc::Gen<test::TinyInstance> open_room() {
 }  // namespace
 
 TEST_CASE("properties: every split made by the reasoning variants loses no solution (enumerated)") {
-    for (const char* variant : {"ICBS+rct", "ICBS+hrct", "WDG+rct"}) {
+    for (const char* variant : {"ICBS+rct", "ICBS+hrct", "WDG+rct", "ICBS+rct!rect-late"}) {
         INFO(variant);
         rc::prop(std::string("splits of ") + variant, [variant] {
             const test::TinyInstance t =
