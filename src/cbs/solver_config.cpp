@@ -104,8 +104,8 @@ const std::vector<std::string>& variant_names() {
     return names;
 }
 
-// The best measured on the movingai-100 suite (docs/RESULTS.md): WDG+rct solved 76 of
-// 100 where WDG solved 67 and WDG+r 68.
-std::string default_variant() { return "WDG+rct"; }
+// The best measured on the movingai-100 suite (docs/RESULTS.md, 2026-12-15): WDG+hrct
+// solved 85 of 100, WDG+rct 84, WDG 80, WDG+r 78.
+std::string default_variant() { return "WDG+hrct"; }
 
 }  // namespace hocbs
