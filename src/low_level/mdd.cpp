@@ -156,9 +156,10 @@ bool Mdd::unchanged_by(const Constraint& c) const {
         case ConstraintKind::kVertex: return !contains(c.cell, c.t);
         case ConstraintKind::kEdge: return !has_move(c.cell, c.cell2, c.t);
         case ConstraintKind::kRange: {
-            // Past cost + 1 every level is the goal's, as at cost + 1.
-            const int last = std::min<long long>(c.t2, static_cast<long long>(cost_) + 1);
-            for (int t = std::max(0, c.t); t <= last; ++t) {
+            // Past cost + 1 every level is the goal's, as at cost + 1: a range starting
+            // later is checked there.
+            const int last = std::min(c.t2, cost_ + 1);
+            for (int t = std::min(std::max(0, c.t), cost_ + 1); t <= last; ++t) {
                 if (contains(c.cell, t)) return false;
             }
             return true;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "cbs/search.hpp"
+#include "support/classified_root.hpp"
 #include "support/instances.hpp"
 #include "support/validate.hpp"
 
@@ -191,4 +192,23 @@ TEST_CASE("bypass: adopts equal-cost children with fewer conflicts, and stays op
                 }
     CHECK(instances > 1000);
     CHECK(bypasses > 0);
+}
+
+TEST_CASE("mdd cache: a node with the same constraints for an agent gets the cached MDD") {
+    const Instance inst = test::bundled("swap-2x3", 2);
+    auto r = test::classified_root(inst, "ICBS");
+    const long long built = r->stats.mdds_built;
+    // A second root with the same (no) constraints: its MDDs come from the cache.
+    std::unique_ptr<CTNode> again = r->ctx->make_root({});
+    for (int a = 0; a < 2; ++a) {
+        const Mdd& first = r->ctx->mdd(*r->node, a);
+        const Mdd& second = r->ctx->mdd(*again, a);
+        CHECK(&first == &second);
+    }
+    CHECK(r->stats.mdds_built == std::max<long long>(built, 2));
+    CHECK(r->stats.mdd_cache_hits >= 2);
+    // Another constraint on agent 0: a different key, a fresh MDD.
+    std::unique_ptr<CTNode> constrained = r->ctx->make_root({Constraint::vertex(0, inst.grid.cell(1, 0), 1)});
+    const Mdd& other = r->ctx->mdd(*constrained, 0);
+    CHECK(&other != &r->ctx->mdd(*r->node, 0));
 }

@@ -197,3 +197,24 @@ TEST_CASE("low level: no path is reported, not looped on") {
     PathRequest r2{&open.grid, open.starts[0], open.goals[0], &d2, &t2, nullptr, 0};
     CHECK_FALSE(find_path(r2, stats));
 }
+
+TEST_CASE("conflict-avoidance table: removing a path undoes adding it") {
+    const Path a = {0, 1, 2, 3};
+    const Path b = {5, 1, 1, 0};
+    ConflictAvoidanceTable cat(8);
+    cat.add_path(a);
+    cat.add_path(b);
+    CHECK(cat.vertex_conflicts(1, 1) == 2);  // both at cell 1 at t = 1
+    CHECK(cat.vertex_conflicts(0, 7) == 1);  // b parked at 0 from t = 3
+    CHECK(cat.edge_conflicts(2, 1, 2) == 1); // a moves 1 -> 2 at t = 2: a swap for 2 -> 1
+    CHECK(cat.horizon() == 3);
+    cat.remove_path(b);
+    CHECK(cat.vertex_conflicts(1, 1) == 1);
+    CHECK(cat.vertex_conflicts(0, 7) == 0);
+    CHECK(cat.edge_conflicts(2, 1, 2) == 1);
+    cat.remove_path(a);
+    CHECK(cat.empty());
+    for (Cell v = 0; v < 8; ++v)
+        for (int t = 0; t < 6; ++t) CHECK(cat.vertex_conflicts(v, t) == 0);
+    CHECK(cat.edge_conflicts(2, 1, 2) == 0);
+}

@@ -86,3 +86,39 @@ TEST_CASE("mdd: singletons in a corridor, none in an open room") {
     CHECK(r.level(2).size() == 2);
     CHECK(r.size() == 6);
 }
+
+TEST_CASE("mdd: unchanged_by is only claimed when rebuilding with the constraint gives the same MDD") {
+    rc::prop("unchanged_by(c) implies build(table + c) == build(table)", [] {
+        const int w = *rc::gen::inRange(1, 5);
+        const int h = *rc::gen::inRange(1, 4);
+        std::vector<bool> blocked(w * h);
+        for (auto&& b : blocked) b = *rc::gen::inRange(0, 100) < 15;
+        const Cell s = *rc::gen::inRange(0, w * h);
+        const Cell g = *rc::gen::inRange(0, w * h);
+        blocked[s] = blocked[g] = false;
+        const Grid grid(w, h, blocked);
+        const std::vector<int> dist = bfs_distances(grid, g);
+        RC_PRE(dist[s] < DistanceTable::kUnreachable);
+        const int cost = dist[s] + *rc::gen::inRange(0, 3);
+        ConstraintTable table(grid, g);
+        const Mdd before = Mdd::build(grid, s, g, cost, dist, table);
+        RC_PRE(!before.empty());
+        const Cell v = *rc::gen::inRange(0, w * h);
+        const int t = *rc::gen::inRange(0, cost + 3);
+        const int kind = *rc::gen::inRange(0, 3);
+        Constraint c = Constraint::vertex(0, v, t);
+        if (kind == 1 && !grid.neighbours(v).empty())
+            c = Constraint::edge(0, v, *rc::gen::elementOf(std::vector<Cell>(grid.neighbours(v).begin(), grid.neighbours(v).end())), std::max(1, t));
+        if (kind == 2) c = Constraint::range(0, v, t, *rc::gen::element(t, t + 2, kForever));
+        table.add(c);
+        const Mdd after = Mdd::build(grid, s, g, cost, dist, table);
+        if (!before.unchanged_by(c)) return;  // no claim made
+        RC_ASSERT(!after.empty());
+        for (int l = 0; l <= cost + 1; ++l) {
+            RC_ASSERT(before.level(l) == after.level(l));
+            if (l == 0) continue;
+            for (Cell a : before.level(l - 1))
+                for (Cell b : before.level(l)) RC_ASSERT(before.has_move(a, b, l) == after.has_move(a, b, l));
+        }
+    });
+}
