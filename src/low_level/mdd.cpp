@@ -140,16 +140,6 @@ bool Mdd::has_move(Cell u, Cell v, int t) const {
     return std::binary_search(c.begin(), c.end(), j);
 }
 
-std::vector<Cell> Mdd::successors(Cell v, int t) const {
-    if (empty()) return {};
-    if (t >= cost_) return v == goal_ ? std::vector<Cell>{goal_} : std::vector<Cell>{};
-    const int i = index_of(v, t);
-    if (i < 0) return {};
-    std::vector<Cell> out;
-    for (int j : child_indices(t, i)) out.push_back(levels_[t + 1][j]);
-    return out;
-}
-
 bool Mdd::unchanged_by(const Constraint& c) const {
     if (empty()) return false;
     switch (c.kind) {

@@ -35,8 +35,6 @@ public:
     bool singleton_at(Cell v, int t) const;
     // Does some path of the MDD move from u (at t-1) to v (at t)?
     bool has_move(Cell u, Cell v, int t) const;
-    // Successors of node (v, t) at depth t+1.
-    std::vector<Cell> successors(Cell v, int t) const;
     // Index-level access for product searches over several MDDs (no allocation): the
     // indices in level(t + 1) of the successors of level(t)[i]; for t >= cost, the
     // goal's self-loop {0}.
