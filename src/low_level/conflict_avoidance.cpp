@@ -23,26 +23,27 @@ void ConflictAvoidanceTable::remove(Cell v, Event e) {
     }
 }
 
-void ConflictAvoidanceTable::add_path(const Path& path) {
-    if (path.empty()) return;
+template <class Apply>
+void ConflictAvoidanceTable::for_each_event(const Path& path, Apply apply) {
     const int end = static_cast<int>(path.size()) - 1;
     for (int t = 0; t < end; ++t) {
-        add(path[t], {t, kOccupied});
-        if (path[t + 1] != path[t]) add(path[t + 1], {t + 1, path[t]});
+        apply(path[t], Event{t, kOccupied});
+        if (path[t + 1] != path[t]) apply(path[t + 1], Event{t + 1, path[t]});
     }
-    add(path.back(), {end, kParked});
-    ++ends_[end];
+    apply(path.back(), Event{end, kParked});
+}
+
+void ConflictAvoidanceTable::add_path(const Path& path) {
+    if (path.empty()) return;
+    for_each_event(path, [this](Cell v, Event e) { add(v, e); });
+    ++ends_[static_cast<int>(path.size()) - 1];
 }
 
 void ConflictAvoidanceTable::remove_path(const Path& path) {
     if (path.empty()) return;
-    const int end = static_cast<int>(path.size()) - 1;
-    for (int t = 0; t < end; ++t) {
-        remove(path[t], {t, kOccupied});
-        if (path[t + 1] != path[t]) remove(path[t + 1], {t + 1, path[t]});
-    }
-    remove(path.back(), {end, kParked});
-    if (auto it = ends_.find(end); it != ends_.end() && --it->second == 0) ends_.erase(it);
+    for_each_event(path, [this](Cell v, Event e) { remove(v, e); });
+    if (auto it = ends_.find(static_cast<int>(path.size()) - 1); it != ends_.end() && --it->second == 0)
+        ends_.erase(it);
 }
 
 int ConflictAvoidanceTable::vertex_conflicts(Cell v, int t) const {

@@ -37,6 +37,9 @@ private:
         Cell from;  // a cell: entered from it at t; or kOccupied / kParked
         bool operator==(const Event&) const = default;
     };
+    // Calls apply(cell, event) for every event of the path.
+    template <class Apply>
+    static void for_each_event(const Path& path, Apply apply);
     void add(Cell v, Event e);
     void remove(Cell v, Event e);
     const std::vector<Event>* events(Cell v) const {

@@ -31,18 +31,30 @@ void enumerate(const Grid& grid, const ConstraintTable& table, Cell g, int cost,
     }
 }
 
+// Inside a property: a random grid of up to max_w x max_h cells with about 15 %
+// obstacles and a free start s and goal g.
+struct GridCase {
+    Grid grid;
+    Cell s;
+    Cell g;
+};
+GridCase random_grid_case(int max_w, int max_h) {
+    const int w = *rc::gen::inRange(1, max_w + 1);
+    const int h = *rc::gen::inRange(1, max_h + 1);
+    std::vector<bool> blocked(w * h);
+    for (auto&& b : blocked) b = *rc::gen::inRange(0, 100) < 15;
+    const Cell s = *rc::gen::inRange(0, w * h);
+    const Cell g = *rc::gen::inRange(0, w * h);
+    blocked[s] = blocked[g] = false;
+    return {Grid(w, h, blocked), s, g};
+}
+
 }  // namespace
 
 TEST_CASE("mdd: the nodes and moves are exactly those of the paths of that cost") {
     rc::prop("MDD == union of enumerated paths", [] {
-        const int w = *rc::gen::inRange(1, 4);
-        const int h = *rc::gen::inRange(1, 4);
-        std::vector<bool> blocked(w * h);
-        for (auto&& b : blocked) b = *rc::gen::inRange(0, 100) < 15;
-        const Cell s = *rc::gen::inRange(0, w * h);
-        const Cell g = *rc::gen::inRange(0, w * h);
-        blocked[s] = blocked[g] = false;
-        const Grid grid(w, h, blocked);
+        const auto [grid, s, g] = random_grid_case(3, 3);
+        const int w = grid.width(), h = grid.height();
         ConstraintTable table(grid, g);
         const int n = *rc::gen::inRange(0, 5);
         for (int i = 0; i < n; ++i)
@@ -89,14 +101,8 @@ TEST_CASE("mdd: singletons in a corridor, none in an open room") {
 
 TEST_CASE("mdd: unchanged_by is only claimed when rebuilding with the constraint gives the same MDD") {
     rc::prop("unchanged_by(c) implies build(table + c) == build(table)", [] {
-        const int w = *rc::gen::inRange(1, 5);
-        const int h = *rc::gen::inRange(1, 4);
-        std::vector<bool> blocked(w * h);
-        for (auto&& b : blocked) b = *rc::gen::inRange(0, 100) < 15;
-        const Cell s = *rc::gen::inRange(0, w * h);
-        const Cell g = *rc::gen::inRange(0, w * h);
-        blocked[s] = blocked[g] = false;
-        const Grid grid(w, h, blocked);
+        const auto [grid, s, g] = random_grid_case(4, 3);
+        const int w = grid.width(), h = grid.height();
         const std::vector<int> dist = bfs_distances(grid, g);
         RC_PRE(dist[s] < DistanceTable::kUnreachable);
         const int cost = dist[s] + *rc::gen::inRange(0, 3);
