@@ -14,32 +14,19 @@
 #include "cbs/search_context.hpp"
 #include "properties/tiny.hpp"
 #include "reasoning/head_on.hpp"
+#include "support/classified_root.hpp"
 
 using namespace hocbs;
 
 namespace {
 
-struct Node {
-    DistanceTable distances;
-    SolverConfig config;
-    Limits limits;
-    Stats stats;
-    std::unique_ptr<SearchContext> ctx;
-    std::unique_ptr<CTNode> node;
-};
+using Node = test::Root;
 
 // A root node of `inst` under `constraints`, classified with the head-on technique.
 std::unique_ptr<Node> make_node(const Instance& inst, const std::vector<Constraint>& constraints,
                                 HeadOnIdentification id) {
-    auto n = std::make_unique<Node>();
-    n->distances = DistanceTable(inst);
-    n->config = *config_from_name("ICBS+h");
-    n->config.head_on_identification = id;
-    n->ctx = std::make_unique<SearchContext>(inst, n->distances, n->config, n->limits, n->stats);
-    n->node = n->ctx->make_root(constraints);
-    if (!n->node) return nullptr;
-    n->ctx->classify(*n->node);
-    return n;
+    return test::classified_root(inst, id == HeadOnIdentification::kFull ? "ICBS+h!full-id" : "ICBS+h",
+                                 constraints);
 }
 
 std::vector<Constraint> random_constraints(const Instance& inst) {

@@ -19,12 +19,15 @@ struct Root {
     std::unique_ptr<CTNode> node;
 };
 
-inline std::unique_ptr<Root> classified_root(const Instance& inst, const std::string& variant) {
+// Null when some agent has no path under `constraints`.
+inline std::unique_ptr<Root> classified_root(const Instance& inst, const std::string& variant,
+                                             const std::vector<Constraint>& constraints = {}) {
     auto r = std::make_unique<Root>();
     r->distances = DistanceTable(inst);
     r->config = *config_from_name(variant);
     r->ctx = std::make_unique<SearchContext>(inst, r->distances, r->config, r->limits, r->stats);
-    r->node = r->ctx->make_root({});
+    r->node = r->ctx->make_root(constraints);
+    if (!r->node) return nullptr;
     r->ctx->classify(*r->node);
     return r;
 }
