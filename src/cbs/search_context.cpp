@@ -38,6 +38,13 @@ int SearchContext::distance_without_move(Cell from, Cell to, Cell skip_from) {
     return d;
 }
 
+const std::vector<int>& SearchContext::distances_from_start(int agent) {
+    if (from_start_.empty()) from_start_.resize(num_agents());
+    std::vector<int>& d = from_start_[agent];
+    if (d.empty()) d = bfs_distances(grid(), instance_.starts[agent]);
+    return d;
+}
+
 bool SearchContext::out_of_time() const { return elapsed_s() > limits_.time_s; }
 
 ConstraintTable SearchContext::table_for(const CTNode& node, int agent,
@@ -106,6 +113,21 @@ std::optional<Path> SearchContext::plan(const CTNode& node, int agent,
     request.constraints = &table;
     request.avoid = &avoid_;
     request.min_cost = min_cost;
+    // The deadlines from cells blocked for good recur across the tree (the same goals
+    // are reserved again and again): kept per goal and set of blocks.
+    if (!table.forever_blocked().empty()) {
+        const std::vector<std::pair<Cell, int>> blocks = earliest_blocks(table);
+        std::string key(reinterpret_cast<const char*>(&request.goal), sizeof request.goal);
+        key.append(reinterpret_cast<const char*>(blocks.data()), blocks.size() * sizeof blocks[0]);
+        auto it = deadline_cache_.find(key);
+        if (it == deadline_cache_.end()) {
+            // Bounded: about 4 million cells of deadlines in all.
+            const std::size_t cap = std::max<std::size_t>(8, (4u << 20) / static_cast<std::size_t>(grid().num_cells()));
+            if (deadline_cache_.size() >= cap) deadline_cache_.clear();
+            it = deadline_cache_.emplace(std::move(key), deadlines(grid(), request.goal, blocks)).first;
+        }
+        request.deadlines = &it->second;
+    }
     LowLevelStats ll;
     std::optional<Path> path = find_path(request, ll);
     stats_.ll_expanded += ll.expanded;

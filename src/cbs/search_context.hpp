@@ -65,6 +65,9 @@ public:
     // bfs_distance_without_move, memoised for the solve (the reasoning modules ask the
     // same questions at many CT nodes).
     int distance_without_move(Cell from, Cell to, Cell skip_from = kNoCell);
+    // BFS distances from `agent`'s start to every cell (computed on first use): the
+    // earliest time the agent can be anywhere, whatever its constraints.
+    const std::vector<int>& distances_from_start(int agent);
     bool out_of_time() const;
     double elapsed_s() const;
 
@@ -76,6 +79,8 @@ private:
     Stats& stats_;
     std::chrono::steady_clock::time_point start_;
     std::unordered_map<std::uint64_t, int> distance_memo_;
+    std::vector<std::vector<int>> from_start_;  // per agent, empty until asked for
+    std::unordered_map<std::string, std::vector<int>> deadline_cache_;  // see plan()
     std::unordered_map<std::string, MddPtr> mdd_cache_;
     long long mdd_cache_size_ = 0;                            // MDD nodes held by the cache
     ConflictAvoidanceTable avoid_;  // of the paths in avoid_paths_

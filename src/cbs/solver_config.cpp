@@ -1,6 +1,8 @@
 // The variant table: names <-> configurations.
 #include "cbs/solver_config.hpp"
 
+#include <charconv>
+
 namespace hocbs {
 
 std::string SolverConfig::name() const {
@@ -20,6 +22,8 @@ std::string SolverConfig::name() const {
     if (bypass != prioritize_conflicts) out += bypass ? "!bp" : "!no-bp";
     if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded) out += "!rect-late";
     if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
+    if (heuristic == Heuristic::kWDG && wdg_pair_node_limit != SolverConfig{}.wdg_pair_node_limit)
+        out += "!pair-nodes=" + std::to_string(wdg_pair_node_limit);
     switch (unsafe) {
         case UnsafeSplit::kNone: break;
         case UnsafeSplit::kHeadOnVertexAsPrinted: out += "!unsafe:lemma4-as-printed"; break;
@@ -73,6 +77,12 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
             config.bypass = true;
         } else if (tag == "rect-late" && config.rectangle) {
             config.rectangle_late_entrances = true;
+        } else if (tag.starts_with("pair-nodes=") && config.heuristic == Heuristic::kWDG) {
+            const std::string_view digits = tag.substr(std::string_view("pair-nodes=").size());
+            int n = 0;
+            const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+            if (ec != std::errc() || end != digits.data() + digits.size() || n < 1) return std::nullopt;
+            config.wdg_pair_node_limit = n;
         } else if (tag == "full-id" && config.head_on) {
             config.head_on_identification = HeadOnIdentification::kFull;
         } else if (tag == "unsafe:lemma4-as-printed" && config.head_on) {

@@ -46,7 +46,8 @@ struct SolverConfig {
     HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
     UnsafeSplit unsafe = UnsafeSplit::kNone;
     // Node limit of WDG's two-agent CBS; past it, the sub-search's lower bound is the
-    // edge weight (still admissible).
+    // edge weight (still admissible), and the pair is not searched again below that CT
+    // node (the bound is inherited). Tag "!pair-nodes=N".
     int wdg_pair_node_limit = 32;
 
     bool is_unsafe() const { return unsafe != UnsafeSplit::kNone; }

@@ -37,6 +37,10 @@ struct Stats {
     long long head_on_skipped = 0;   // condition (3) granted by the Section 3.3 acceleration
     long long wdg_pair_solves = 0;   // two-agent sub-problems solved for WDG weights
     long long bypasses = 0;          // expansions that adopted a child's paths instead
+    // Rectangle splits with an entrance after time 0: on schedule (two children), and
+    // guarded ("!rect-late": a child more per guarded entrance).
+    long long rectangle_late_on_schedule = 0;
+    long long rectangle_late_guarded = 0;
     long long peak_memory_bytes = 0;
 };
 

@@ -59,7 +59,9 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     const int c2 = path_cost(node.path(a2), inst.goals[a2]);
     if (entry.pair_cost >= 0) {
         ++memo_hits_;
-        return std::max(0, entry.pair_cost - c1 - c2);
+        // Called for dependent pairs only, so at least 1 (an inherited bound may be
+        // below the agents' current costs).
+        return std::max(1, entry.pair_cost - c1 - c2);
     }
     // The two agents' constraints, renumbered to agents 0 and 1.
     std::vector<Constraint> constraints;
@@ -92,8 +94,10 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     cost = std::max<long long>(cost, c1 + c2 + 1);
     // A result cut short by the node limit is as deterministic as a complete one and is
     // kept; one cut short by the clock is not.
-    if (r.status != SolveStatus::kTimeout && r.status != SolveStatus::kMemoryLimit)
+    if (r.status != SolveStatus::kTimeout && r.status != SolveStatus::kMemoryLimit) {
         entry.pair_cost = static_cast<int>(cost);
+        entry.limited = r.status == SolveStatus::kNodeLimit;
+    }
     return static_cast<int>(cost - c1 - c2);
 }
 
@@ -115,19 +119,35 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node) {
     }
     // Dependency and weight of a pair are functions of the two agents' constraints
     // (which fix their costs and MDDs), so they are memoised under those.
-    std::unordered_map<int, std::string> signatures;
-    auto signature_of = [&](int a) -> const std::string& {
-        auto it = signatures.find(a);
-        if (it == signatures.end()) it = signatures.emplace(a, ctx.constraint_signature(node, a)).first;
+    std::unordered_map<int, std::string> signatures, parent_signatures;
+    auto signature_in = [&](std::unordered_map<int, std::string>& cache, const CTNode& n, int a) -> const std::string& {
+        auto it = cache.find(a);
+        if (it == cache.end()) it = cache.emplace(a, ctx.constraint_signature(n, a)).first;
         return it->second;
+    };
+    auto signature_of = [&](int a) -> const std::string& { return signature_in(signatures, node, a); };
+    auto key_of = [](const std::pair<int, int>& p, const std::string& s1, const std::string& s2) {
+        return std::to_string(p.first) + '/' + std::to_string(p.second) + '/' + std::to_string(s1.size()) + ':' +
+               s1 + s2;
     };
     std::vector<std::pair<int, int>> dependent;
     std::vector<PairEntry*> entries;
     for (const auto& p : pairs) {
-        const std::string& s1 = signature_of(p.first);
-        const std::string key = std::to_string(p.first) + '/' + std::to_string(p.second) + '/' +
-                                std::to_string(s1.size()) + ':' + s1 + signature_of(p.second);
-        PairEntry& entry = memo_[key];  // references into an unordered_map stay valid
+        PairEntry& entry = memo_[key_of(p, signature_of(p.first), signature_of(p.second))];
+        // references into an unordered_map stay valid
+        // A pair whose sub-search was cut short at the parent is not searched again:
+        // the parent's bound holds here too (the child's constraints on the two agents
+        // include the parent's, so its two-agent optimum is no smaller), and searching
+        // again mostly meets the same plateau.
+        if (entry.pair_cost < 0 && node.parent != nullptr) {
+            const CTNode& parent = *node.parent;
+            const auto it = memo_.find(key_of(p, signature_in(parent_signatures, parent, p.first),
+                                              signature_in(parent_signatures, parent, p.second)));
+            if (it != memo_.end() && it->second.limited && it->second.pair_cost >= 0) {
+                entry.pair_cost = it->second.pair_cost;
+                entry.limited = true;
+            }
+        }
         if (cardinal_pairs.count(p)) {
             entry.dependent = 1;  // a cardinal conflict: the MDDs are incompatible
         } else if (entry.dependent < 0) {

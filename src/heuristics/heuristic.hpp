@@ -33,6 +33,7 @@ private:
     struct PairEntry {
         signed char dependent = -1;  // -1: not checked yet
         int pair_cost = -1;          // optimal (or bounded) two-agent cost; -1: not solved
+        bool limited = false;        // pair_cost is a bound from a sub-search cut short
     };
     int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry);
     std::unordered_map<std::string, PairEntry> memo_;

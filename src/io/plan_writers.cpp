@@ -46,6 +46,8 @@ nlohmann::json result_to_json(const Result& r, const Instance& instance) {
         {"head_on_skipped", s.head_on_skipped},
         {"wdg_pair_solves", s.wdg_pair_solves},
         {"bypasses", s.bypasses},
+        {"rectangle_late_on_schedule", s.rectangle_late_on_schedule},
+        {"rectangle_late_guarded", s.rectangle_late_guarded},
         {"mdd_cache_hits", s.mdd_cache_hits},
         {"peak_memory_bytes", s.peak_memory_bytes},
     };

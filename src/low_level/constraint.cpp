@@ -64,6 +64,7 @@ void ConstraintTable::add(const Constraint& c) {
             break;
         case ConstraintKind::kRange:
             ranges_[c.cell].emplace_back(c.t, c.t2);
+            if (c.t2 >= kForever) forever_.emplace_back(c.cell, c.t);
             if (c.t2 < kForever) last_time_ = std::max(last_time_, c.t2);
             else last_time_ = std::max(last_time_, c.t);
             if (c.cell == goal_) goal_blocked_until_ = std::max(goal_blocked_until_, c.t2);

@@ -87,6 +87,9 @@ public:
     // agent sits at its goal from before this time on is too short even if it is
     // still at the goal at a later time.
     int min_cost() const { return length_min_; }
+    // Cells blocked from some time on for good (ranges to kForever: other agents' goals
+    // reserved by length constraints), with that time.
+    const std::vector<std::pair<Cell, int>>& forever_blocked() const { return forever_; }
     bool empty() const { return count_ == 0; }
     int size() const { return count_; }
 
@@ -104,6 +107,7 @@ private:
     int goal_blocked_until_ = -1;  // last time the goal cell itself is forbidden
     std::unordered_set<std::uint64_t> vertex_;
     std::unordered_map<Cell, std::vector<std::pair<int, int>>> ranges_;
+    std::vector<std::pair<Cell, int>> forever_;
     struct EdgeKey {
         Cell from;
         Cell to;

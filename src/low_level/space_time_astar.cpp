@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
+#include <queue>
 
 #include "core/distance_table.hpp"
 
@@ -85,6 +86,41 @@ private:
 
 }  // namespace
 
+std::vector<std::pair<Cell, int>> earliest_blocks(const ConstraintTable& table) {
+    std::vector<std::pair<Cell, int>> blocks = table.forever_blocked();
+    std::sort(blocks.begin(), blocks.end());
+    std::vector<std::pair<Cell, int>> out;
+    for (const auto& b : blocks)
+        if (out.empty() || out.back().first != b.first) out.push_back(b);
+    return out;
+}
+
+std::vector<int> deadlines(const Grid& grid, Cell goal, const std::vector<std::pair<Cell, int>>& blocks) {
+    constexpr int kNone = kNoDeadline;
+    std::vector<int> until(static_cast<std::size_t>(grid.num_cells()), kNone);
+    for (const auto& [cell, from] : blocks) until[cell] = std::min(until[cell], from);
+    std::vector<int> deadline(static_cast<std::size_t>(grid.num_cells()), -1);
+    if (!grid.is_free(goal)) return deadline;
+    // Largest deadline first (a max-min path problem).
+    std::priority_queue<std::pair<int, Cell>> heap;
+    deadline[goal] = until[goal] == kNone ? kNone : until[goal] - 1;
+    heap.push({deadline[goal], goal});
+    while (!heap.empty()) {
+        const auto [dl, c] = heap.top();
+        heap.pop();
+        if (dl != deadline[c]) continue;
+        for (Cell n : grid.neighbours(c)) {
+            const int via = dl == kNone ? kNone : dl - 1;
+            const int cand = std::min(via, until[n] == kNone ? kNone : until[n] - 1);
+            if (cand > deadline[n]) {
+                deadline[n] = cand;
+                heap.push({cand, n});
+            }
+        }
+    }
+    return deadline;
+}
+
 std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
     assert(req.grid && req.distance_to_goal && req.constraints);
     ++stats.calls;
@@ -95,6 +131,18 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
     const int earliest_finish = ct.earliest_finish();
     if (earliest_finish >= kForever) return {};
     if (!ct.vertex_allowed(req.start, 0)) return {};
+    // Deadlines from the cells blocked for good (given, or computed here).
+    std::vector<int> own_deadlines;
+    const std::vector<int>* deadline = nullptr;
+    if (!ct.forever_blocked().empty()) {
+        if (req.deadlines) {
+            deadline = req.deadlines;
+        } else {
+            own_deadlines = deadlines(grid, req.goal, earliest_blocks(ct));
+            deadline = &own_deadlines;
+        }
+        if ((*deadline)[req.start] < 0) return {};
+    }
 
     // After `settle`, neither the constraints nor the avoidance table depend on time.
     const int settle = std::max({ct.last_constrained_time(), req.avoid ? req.avoid->horizon() : 0,
@@ -168,6 +216,7 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
         const int t = cur.t + 1;
         auto expand = [&](Cell next) {
             if (!ct.move_allowed(cur.cell, next, t)) return;
+            if (deadline && t > (*deadline)[next]) return;
             if (t + heuristic(next, t) > ct.latest_finish() && ct.latest_finish() < kForever) return;
             int conflicts = cur.conflicts;
             if (req.avoid) {

@@ -5,7 +5,9 @@
 // same cell are merged, so "no path" is detected and reported, never looped on.
 #pragma once
 
+#include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/plan.hpp"
@@ -28,7 +30,24 @@ struct PathRequest {
     const ConstraintTable* constraints = nullptr;
     const ConflictAvoidanceTable* avoid = nullptr;  // may be null
     int min_cost = 0;  // a known lower bound on the cost (e.g. from the parent node)
+    // deadlines(grid, goal, earliest_blocks(*constraints)) if the caller has it (it is
+    // computed here otherwise, when some cell is blocked for good).
+    const std::vector<int>* deadlines = nullptr;
 };
+
+// Deadlines from the cells blocked for good (ranges to kForever: other agents' goals
+// that length constraints reserve). deadline[c] is the latest time the agent can be
+// at c and still reach `goal` when only those blocks count, a cell being usable
+// before its block's time only (kNoDeadline: no limit; -1: never). It is a relaxation
+// of the constraints, so the low level prunes every state after its cell's deadline:
+// a child that an agent cannot get past a block in time otherwise costs a search
+// through every state up to the last constrained time. Computed as a max-min path
+// problem from the goal: deadline[goal] is unbounded (unless the goal itself is
+// blocked), deadline[n] = min(until[n] - 1, max over neighbours c of deadline[c] - 1).
+inline constexpr int kNoDeadline = std::numeric_limits<int>::max();
+std::vector<int> deadlines(const Grid& grid, Cell goal, const std::vector<std::pair<Cell, int>>& blocks);
+// The table's blocked-for-good cells, each once with its earliest time, sorted.
+std::vector<std::pair<Cell, int>> earliest_blocks(const ConstraintTable& table);
 
 // An optimal path (fewest time steps until the agent stays at its goal for good)
 // satisfying the constraints, with fewest conflicts among the optimal ones (as far as

@@ -68,8 +68,17 @@ std::vector<Segment> segments(const Grid& grid, const std::vector<Candidate>& S,
     return out;
 }
 
+// The frame of a rectangle: the quadrant direction (sx, sy), the in-step offset c (an
+// agent in step is at normalised cell w at time c + w.x + w.y), the box R = [Rs, Rg]
+// in normalised coordinates, and which agent crosses R's columns.
+struct Frame {
+    int sx = 1, sy = 1, c = 0;
+    Point Rs, Rg;
+    bool a1_horizontal = true;
+};
+
 std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, const Segment& seg1,
-                                        const Segment& seg2) {
+                                        const Segment& seg2, Frame& frame) {
     const Candidate s1 = seg1.s, g1 = seg1.g, s2 = seg2.s, g2 = seg2.g;
     const Point ps1 = seg1.ps, pg1 = seg1.pg, ps2 = seg2.ps, pg2 = seg2.pg;
     // A quadrant direction (sx, sy) both segments are monotone in.
@@ -115,7 +124,31 @@ std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, const 
     r.barrier1 = a1_horizontal ? bh : bw;
     r.barrier2 = a1_horizontal ? bw : bh;
     r.area = (Rg.x - Rs.x + 1) * (Rg.y - Rs.y + 1);
+    frame = Frame{sx, sy, c, Rs, Rg, a1_horizontal};
     return r;
+}
+
+// Is the agent "on schedule" for the box (rectangle.hpp): at no cell of R or of its
+// ring (the cells outside R next to it) can it be ahead of the in-step time, and at
+// no ring cell on the wrong side (below R for the column crosser, left of R for the
+// row crosser) can it be in step? `from_start` are its distances from its start, the
+// earliest times it can be anywhere.
+bool on_schedule(const Grid& grid, const std::vector<int>& from_start, const Frame& f, bool horizontal) {
+    for (int y = f.Rs.y - 1; y <= f.Rg.y + 1; ++y) {
+        const bool in_y = f.Rs.y <= y && y <= f.Rg.y;
+        for (int x = f.Rs.x - 1; x <= f.Rg.x + 1; ++x) {
+            const bool in_x = f.Rs.x <= x && x <= f.Rg.x;
+            if (!in_x && !in_y) continue;  // the ring's corners touch R nowhere
+            const Point q{f.sx * x, f.sy * y};
+            if (!grid.is_free(q)) continue;
+            const long long earliest = from_start[grid.cell(q)];
+            const long long in_step = static_cast<long long>(f.c) + x + y;
+            if (earliest < in_step) return false;
+            const bool wrong_side = horizontal ? (y == f.Rs.y - 1 && in_x) : (x == f.Rs.x - 1 && in_y);
+            if (wrong_side && earliest <= in_step) return false;
+        }
+    }
+    return true;
 }
 
 }  // namespace
@@ -130,31 +163,37 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
     const Path& p2 = node.path(c.a2);
     // A rectangle needs both agents moving at the conflict (not parked at a goal).
     if (c.t > m1.cost() || c.t > m2.cost()) return std::nullopt;
-    // By default only segments from the start (time 0, two children); entrances after
-    // the start (the guarded split) with "!rect-late".
-    if (!ctx.config().rectangle_late_entrances &&
-        (grid.manhattan(p1[0], c.u) != c.t || grid.manhattan(p2[0], c.u) != c.t))
-        return std::nullopt;
-    auto entrances_of = [&](const Path& p, const Mdd& m) {
-        if (ctx.config().rectangle_late_entrances) return entrances(grid, p, m, c.u, c.t);
-        return std::vector<Candidate>{{p[0], 0}};
-    };
-    const auto S1 = entrances_of(p1, m1), G1 = exits(grid, p1, m1, c.u, c.t);
-    const auto S2 = entrances_of(p2, m2), G2 = exits(grid, p2, m2, c.u, c.t);
-    std::optional<Rectangle> best;
-    auto better = [](const Rectangle& x, const Rectangle& y) {
-        if (x.num_children() != y.num_children()) return x.num_children() < y.num_children();
-        return x.area > y.area;
-    };
-    const std::vector<Segment> segs1 = segments(grid, S1, G1);
+    const auto S1 = entrances(grid, p1, m1, c.u, c.t);
+    const auto S2 = entrances(grid, p2, m2, c.u, c.t);
+    if (S1.empty() || S2.empty()) return std::nullopt;
+    const std::vector<Segment> segs1 = segments(grid, S1, exits(grid, p1, m1, c.u, c.t));
     if (segs1.empty()) return std::nullopt;
-    const std::vector<Segment> segs2 = segments(grid, S2, G2);
+    const std::vector<Segment> segs2 = segments(grid, S2, exits(grid, p2, m2, c.u, c.t));
+    // Every box the segments form, largest first.
+    std::vector<std::pair<Rectangle, Frame>> boxes;
     for (const Segment& seg1 : segs1)
         for (const Segment& seg2 : segs2) {
-            std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, seg1, seg2);
+            Frame frame;
+            std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, seg1, seg2, frame);
             // A one-cell box is just the vertex conflict itself.
-            if (r && r->area > 1 && (!best || better(*r, *best))) best = r;
+            if (r && r->area > 1) boxes.emplace_back(*r, frame);
         }
+    std::stable_sort(boxes.begin(), boxes.end(),
+                     [](const auto& x, const auto& y) { return x.first.area > y.first.area; });
+    // An agent whose segment starts at its start is on schedule (its distances are at
+    // least the Manhattan ones); a later entrance is checked, and guarded if it fails
+    // (with "!rect-late"; without it such a box is not used).
+    const bool late = ctx.config().rectangle_late_entrances;
+    const bool unguarded = ctx.config().unsafe == UnsafeSplit::kRectangleUnguarded;
+    std::optional<Rectangle> best;
+    for (auto& [r, frame] : boxes) {
+        const bool h1 = frame.a1_horizontal;
+        r.guard1 = r.ts1 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a1), frame, h1);
+        r.guard2 = r.ts2 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a2), frame, !h1);
+        if ((r.guard1 || r.guard2) && !late) continue;
+        if (!best || r.num_children() < best->num_children()) best = r;
+        if (best->num_children() == 2) break;
+    }
     return best;
 }
 
@@ -166,8 +205,7 @@ bool classify_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
     // A cardinal vertex conflict already splits into two children that both raise a
     // cost; a rectangle is only better when it splits in two as well. (The unsafe
     // reproduction always splits in two.)
-    const bool unguarded = ctx.config().unsafe == UnsafeSplit::kRectangleUnguarded;
-    if (c.cls == ConflictClass::kCardinal && r->num_children() > 2 && !unguarded) return false;
+    if (c.cls == ConflictClass::kCardinal && r->num_children() > 2) return false;
     c.kind = ConflictKind::kRectangle;
     c.cls = ConflictClass::kCardinal;
     return true;
@@ -185,13 +223,13 @@ const SplitRule& rectangle_rule() {
 Split split_rectangle(const Rectangle& r) {
     Split split{&rectangle_rule(), {}};
     std::vector<Constraint> first{r.barrier1};
-    if (r.ts1 > 0) first.push_back(Constraint::positive(r.a1, r.s1, r.ts1));
+    if (r.guard1) first.push_back(Constraint::positive(r.a1, r.s1, r.ts1));
     std::vector<Constraint> second{r.barrier2};
-    if (r.ts2 > 0) second.push_back(Constraint::positive(r.a2, r.s2, r.ts2));
+    if (r.guard2) second.push_back(Constraint::positive(r.a2, r.s2, r.ts2));
     split.children.push_back(std::move(first));
     split.children.push_back(std::move(second));
-    if (r.ts1 > 0) split.children.push_back({Constraint::vertex(r.a1, r.s1, r.ts1)});
-    if (r.ts2 > 0) split.children.push_back({Constraint::vertex(r.a2, r.s2, r.ts2)});
+    if (r.guard1) split.children.push_back({Constraint::vertex(r.a1, r.s1, r.ts1)});
+    if (r.guard2) split.children.push_back({Constraint::vertex(r.a2, r.s2, r.ts2)});
     return split;
 }
 
@@ -207,6 +245,11 @@ Split split_rectangle(SearchContext& ctx, CTNode& node, const Conflict& c) {
     assert(r);
     if (ctx.config().unsafe == UnsafeSplit::kRectangleUnguarded)
         return {&rectangle_unguarded_rule(), {{r->barrier1}, {r->barrier2}}};
+    if (r->guard1 || r->guard2) {
+        ++ctx.stats().rectangle_late_guarded;
+    } else if (r->ts1 > 0 || r->ts2 > 0) {
+        ++ctx.stats().rectangle_late_on_schedule;
+    }
     return split_rectangle(*r);
 }
 

@@ -13,28 +13,39 @@
 //
 // The split. B_1 forbids a_1 the exit border of R it must cross (the column through
 // R's far corner) at the times it would be there in step, B_2 likewise for a_2 (the
-// row). The classic split {B_1} | {B_2} is proved when the segments start at the
-// agents' start cells (time 0): a path that reaches B_1 in step has moved toward R's
-// far corner at every step since time 0, so it crosses R from its left border, and
-// likewise for a_2, and two such crossings meet in a cell at the same time. For a
-// later entrance the argument needs the agent to be at s_1 at t(s_1) (being in step
-// at B_1 only implies it has been in step since some earlier time, and an agent that
-// was not at s_1 then may enter R from another side). hocbs therefore guards the
-// entrance:
+// row): {B_1} | {B_2}. Why no pair of conflict-free paths breaks both: call an agent
+// *on schedule* for R when (i) at no cell of R or of its ring (the cells outside R
+// next to it) can it be ahead of the in-step time (its distance from its start is at
+// least that time), and (ii) at no ring cell on its wrong side (below R for a_1, the
+// column crosser; left of R for a_2) can it be in step (its distance from its start
+// is larger). Take a path of a_1 that is at B_1 in step. One step earlier it was at a
+// cell of R or of the ring, not ahead of schedule by (i), so one step behind in the
+// x' or y' direction, in step again; walking back this way it stays in R until it
+// leaves through the left or the bottom side, in step, and (ii) rules out the bottom
+// (it cannot start inside R: a cell of R in step at time 0 is its entrance s_1 at
+// time 0, on R's left border). So a_1 crosses R from its left border to its right
+// border moving right or up in step, and a_2 likewise from the bottom to the top;
+// two such monotone 4-connected crossings share a cell, at the same time: a vertex
+// conflict. An agent whose segment starts at its start cell (t(s_i) = 0) is always
+// on schedule, its distances being at least the Manhattan ones: that is the classic
+// rectangle of the AAAI 2019 paper. For a later entrance the two conditions are
+// checked on R and its ring with the agent's distances from its start (constraints
+// only delay an agent, so these are lower bounds at every CT node).
+// An agent that enters late and is not on schedule (it was delayed before its
+// entrance, or could come in from another side) needs the entrance guard:
 //     {B_1, a_1 at s_1 at t(s_1)} | {B_2, a_2 at s_2 at t(s_2)}
 //   | {a_1 not at s_1 at t(s_1)}  | {a_2 not at s_2 at t(s_2)}
-// (the last two only when t(s_i) > 0). Every pair of conflict-free paths satisfies a
-// child: if both pass their entrances in time, the crossing argument says one of them
-// misses its barrier. Every child raises an agent's cost (s_i and g_i are MDD
-// singletons, so every MDD path passes s_i and hits B_i), so the rectangle is cardinal.
-// By default (`+r`) only segments that start at the agents' start cells are used, so
-// every rectangle splits in two; the guarded split for later entrances is the tag
-// "!rect-late" (`WDG+r!rect-late`): on movingai-100 its extra children cost more CT
-// nodes than its rectangles save (docs/RESULTS.md).
-// Whether the unguarded two-child split ever loses a solution is open here: the
-// reproduction "+r!unsafe:rectangle-unguarded" lets the split audit
-// (tests/properties/reasoning_splits_test.cpp) look for a counterexample; none has
-// been found so far.
+// (a guard child only for an agent that needs it): if both pass their entrances in
+// time, they are in step from there and the crossing argument applies. Every child
+// raises an agent's cost (s_i and g_i are MDD singletons, so every MDD path passes
+// s_i and hits B_i), so the rectangle is cardinal.
+// By default (`+r`) only boxes whose agents are both on schedule are used, so every
+// rectangle splits in two; the guarded split is the tag "!rect-late"
+// (`WDG+r!rect-late`): on movingai-100 its extra children cost more CT nodes than its
+// rectangles save (docs/RESULTS.md). The split audit
+// (tests/properties/reasoning_splits_test.cpp) checks both forms for lost solutions,
+// and the reproduction "+r!unsafe:rectangle-unguarded" (two children even off
+// schedule) gives it something to look for.
 #pragma once
 
 #include <optional>
@@ -53,7 +64,9 @@ struct Rectangle {
     Constraint barrier1;  // on a1
     Constraint barrier2;  // on a2
     int area = 0;         // cells of the overlap box R
-    int num_children() const { return 2 + (ts1 > 0) + (ts2 > 0); }
+    bool guard1 = false;  // a1's entrance is guarded (it enters late and is not on schedule)
+    bool guard2 = false;
+    int num_children() const { return 2 + guard1 + guard2; }
 };
 
 // The best rectangle behind vertex conflict c at `node` (fewest children, then the

@@ -158,6 +158,13 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+r!rect-late")->name() == "WDG+r!rect-late");
     CHECK_FALSE(config_from_name("WDG+r")->rectangle_late_entrances);
     CHECK_FALSE(config_from_name("WDG!rect-late"));
+    // WDG's pair node limit.
+    CHECK(config_from_name("WDG+hr!pair-nodes=4")->wdg_pair_node_limit == 4);
+    CHECK(config_from_name("WDG+hr!pair-nodes=4")->name() == "WDG+hr!pair-nodes=4");
+    CHECK(config_from_name("WDG!pair-nodes=32")->name() == "WDG");
+    for (const char* bad : {"WDG!pair-nodes=0", "WDG!pair-nodes=", "WDG!pair-nodes=x", "WDG!pair-nodes=3x",
+                            "DG!pair-nodes=4", "ICBS!pair-nodes=4"})
+        CHECK_FALSE(config_from_name(bad));
 }
 
 TEST_CASE("bypass: adopts equal-cost children with fewer conflicts, and stays optimal") {

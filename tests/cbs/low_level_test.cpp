@@ -4,6 +4,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
+#include <algorithm>
 #include <set>
 #include <tuple>
 
@@ -45,7 +46,8 @@ bool obeys(const Path& path, int cost, const std::vector<Constraint>& cs, Cell g
                 if (c.t >= 1 && at(c.t - 1) == c.cell && at(c.t) == c.cell2) return false;
                 break;
             case ConstraintKind::kRange:
-                for (int t = c.t; t <= c.t2; ++t)
+                // From the cost on the path stays at its goal: later times repeat it.
+                for (int t = c.t; t <= std::min(c.t2, std::max(cost, c.t)); ++t)
                     if (at(t) == c.cell) return false;
                 break;
             case ConstraintKind::kLengthMin:
@@ -125,7 +127,10 @@ rc::Gen<RandomCase> random_case() {
                 const Cell to = kind == 7 ? c : nb[*rc::gen::inRange<std::size_t>(0, nb.size())];
                 rc_case.constraints.push_back(Constraint::edge(0, c, to, std::max(1, t)));
             } else if (kind == 8) {
-                rc_case.constraints.push_back(Constraint::range(0, c, t, t + *rc::gen::inRange(0, 4)));
+                // Half of the ranges last for good (what length constraints on other
+                // agents become): the low level prunes by the deadlines they set.
+                const int end = *rc::gen::arbitrary<bool>() ? kForever : t + *rc::gen::inRange(0, 4);
+                rc_case.constraints.push_back(Constraint::range(0, c, t, end));
             } else {
                 rc_case.constraints.push_back(Constraint::length_min(0, g, t));
             }
@@ -180,6 +185,33 @@ TEST_CASE("low level: a goal constraint after arrival delays the finish") {
     CHECK(path->size() == 7);  // at the goal for good from t=6
     CHECK((*path)[5] != inst.goals[0]);
     CHECK(table.earliest_finish() == 6);
+}
+
+TEST_CASE("low level: a cell blocked for good that the agent can no longer pass in time") {
+    // A corridor: the agent must pass (3,0) before t = 4 (blocked from then on for
+    // good, as another agent's goal) to reach (6,0), but is held back at (0,0) at t = 1
+    // by a vertex constraint on (1,0): no path. With the block one step later it passes.
+    const Instance inst = test::make_instance({"......."}, {{{0, 0}, {6, 0}}});
+    const std::vector<int> dist = bfs_distances(inst.grid, inst.goals[0]);
+    for (const int block_from : {4, 5}) {
+        INFO("blocked from " << block_from);
+        ConstraintTable table(inst.grid, inst.goals[0]);
+        table.add(Constraint::vertex(0, inst.grid.cell(1, 0), 1));
+        table.add(Constraint::range(0, inst.grid.cell(3, 0), block_from, kForever));
+        CHECK(table.forever_blocked().size() == 1);
+        PathRequest req{&inst.grid, inst.starts[0], inst.goals[0], &dist, &table, nullptr, 0};
+        LowLevelStats stats;
+        const auto path = find_path(req, stats);
+        if (block_from == 4) {
+            CHECK_FALSE(path);
+            // The deadlines stop the search before it walks every state up to t = 4.
+            CHECK(stats.expanded <= 3);
+        } else {
+            REQUIRE(path);
+            CHECK(path_cost(*path, inst.goals[0]) == 7);
+            CHECK(cell_at(*path, 4) == inst.grid.cell(3, 0));
+        }
+    }
 }
 
 TEST_CASE("low level: no path is reported, not looped on") {

@@ -139,40 +139,103 @@ TEST_CASE("rectangle: +r reaches the optimum with far fewer CT nodes in open roo
     CHECK(plain.soc == opt);
 }
 
-TEST_CASE("rectangle: a segment after a detour gets the entrance-guarded split (!rect-late)") {
-    // a0 starts in a dead end open only downwards, facing away from its goal (6,0): its
-    // first step goes to (1,3), from where it crosses the room up and right in step
-    // with a1 going up from (3,6) to (4,0). The entrance (1,3) at t = 1 is a singleton
-    // of a0's MDD but not its start, so the split guards it.
-    const Instance inst = test::make_instance(
-        {"........", ".@......", "@.@.....", "........", "........", "........", "........"},
-        {{{1, 2}, {6, 0}}, {{3, 6}, {4, 0}}});
-    const auto r = classified_root(inst, "ICBS+r!rect-late");
-    const Conflict* rc = nullptr;
-    for (const Conflict& c : r->node->conflicts)
-        if (c.kind == ConflictKind::kRectangle) rc = &c;
-    REQUIRE(rc != nullptr);
-    const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, *rc);
-    REQUIRE(rect);
-    const int a0 = rect->a1 == 0 ? 0 : 1;  // index of agent 0 in the rectangle
-    CHECK((a0 == 0 ? rect->s1 : rect->s2) == inst.grid.cell(1, 3));
-    CHECK((a0 == 0 ? rect->ts1 : rect->ts2) == 1);
-    CHECK((a0 == 0 ? rect->ts2 : rect->ts1) == 0);
-    CHECK(rect->num_children() == 3);
-    const Split split = split_rectangle(*rect);
-    REQUIRE(split.children.size() == 3);
-    const Constraint at = Constraint::positive(0, inst.grid.cell(1, 3), 1);
-    const Constraint not_at = Constraint::vertex(0, inst.grid.cell(1, 3), 1);
-    const auto& guarded = split.children[a0 == 0 ? 0 : 1];
-    CHECK(std::find(guarded.begin(), guarded.end(), at) != guarded.end());
-    CHECK(split.children[2] == std::vector{not_at});
-    // Every child forbids the current plan.
+namespace {
+
+// The rectangle conflict of a classified root (null if none was found).
+const Conflict* rectangle_conflict(const test::Root& r) {
+    for (const Conflict& c : r.node->conflicts)
+        if (c.kind == ConflictKind::kRectangle) return &c;
+    return nullptr;
+}
+
+// Every child of the split forbids the current plan.
+void check_children_exclude_plan(const Instance& inst, const test::Root& r, const Split& split) {
     for (const auto& child : split.children) {
         const int agent = child.front().agent;
         ConstraintTable table(inst.grid, inst.goals[agent]);
         for (const Constraint& c : child) table.add(c);
-        CHECK(!path_satisfies(r->node->path(agent), table));
+        CHECK(!path_satisfies(r.node->path(agent), table));
     }
+}
+
+// a0 starts in a dead end open only downwards, facing away from its goal (6,0): its
+// first step goes to (1,3), from where it crosses the room up and right in step with
+// a1 going up to (4,0).
+Instance detour_rectangle(Point a1_start) {
+    return test::make_instance({"........", ".@......", "@.@.....", "........", "........", "........", "........"},
+                               {{{1, 2}, {6, 0}}, {a1_start, {4, 0}}});
+}
+
+}  // namespace
+
+TEST_CASE("rectangle: a segment after a detour is on schedule and splits in two (+r)") {
+    // The entrance (1,3) at t = 1 is a singleton of a0's MDD but not its start. a0
+    // cannot be anywhere near the box earlier than in step (its only way out of the dead
+    // end is that entrance), so no guard is needed.
+    const Instance inst = detour_rectangle({3, 6});
+    for (const char* variant : {"ICBS+r", "ICBS+r!rect-late"}) {
+        INFO(variant);
+        const auto r = classified_root(inst, variant);
+        const Conflict* rc = rectangle_conflict(*r);
+        REQUIRE(rc != nullptr);
+        CHECK(rc->cls == ConflictClass::kCardinal);
+        const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, *rc);
+        REQUIRE(rect);
+        const bool a0_first = rect->a1 == 0;
+        CHECK((a0_first ? rect->s1 : rect->s2) == inst.grid.cell(1, 3));
+        CHECK((a0_first ? rect->ts1 : rect->ts2) == 1);
+        CHECK((a0_first ? rect->ts2 : rect->ts1) == 0);
+        CHECK(!rect->guard1);
+        CHECK(!rect->guard2);
+        const Split split = split_rectangle(*rect);
+        CHECK(split.children.size() == 2);
+        check_children_exclude_plan(inst, *r, split);
+    }
+}
+
+TEST_CASE("rectangle: a delayed entrance is guarded (!rect-late) and not used by +r") {
+    // a0 may not leave its dead end at t = 1 (a root constraint): it waits, enters at
+    // (1,3) at t = 2, and crosses in step with a1 from (2,6). It could have been in the
+    // box one step earlier, so the crossing argument needs the entrance guard.
+    const Instance inst = detour_rectangle({2, 6});
+    const std::vector<Constraint> wait{Constraint::vertex(0, inst.grid.cell(1, 3), 1)};
+    const auto plain = classified_root(inst, "ICBS+r", wait);
+    REQUIRE(plain);
+    CHECK(rectangle_conflict(*plain) == nullptr);
+    const auto r = classified_root(inst, "ICBS+r!rect-late", wait);
+    REQUIRE(r);
+    const Conflict* rc = rectangle_conflict(*r);
+    REQUIRE(rc != nullptr);
+    const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, *rc);
+    REQUIRE(rect);
+    const bool a0_first = rect->a1 == 0;
+    CHECK((a0_first ? rect->s1 : rect->s2) == inst.grid.cell(1, 3));
+    CHECK((a0_first ? rect->ts1 : rect->ts2) == 2);
+    CHECK((a0_first ? rect->guard1 : rect->guard2));
+    CHECK(!(a0_first ? rect->guard2 : rect->guard1));
+    CHECK(rect->num_children() == 3);
+    const Split split = split_rectangle(*rect);
+    REQUIRE(split.children.size() == 3);
+    const Constraint at = Constraint::positive(0, inst.grid.cell(1, 3), 2);
+    const Constraint not_at = Constraint::vertex(0, inst.grid.cell(1, 3), 2);
+    const auto& guarded = split.children[a0_first ? 0 : 1];
+    CHECK(std::find(guarded.begin(), guarded.end(), at) != guarded.end());
+    CHECK(split.children[2] == std::vector{not_at});
+    check_children_exclude_plan(inst, *r, split);
+    // Under the constraint the variants agree with plain CBS on the optimum.
+    const Result base = solve_constrained(inst, *config_from_name("CBS"), Limits{}, wait);
+    REQUIRE(base.status == SolveStatus::kOptimal);
+    for (const char* v : {"ICBS+r", "ICBS+r!rect-late", "WDG+hrct!rect-late"}) {
+        INFO(v);
+        const Result res = solve_constrained(inst, *config_from_name(v), Limits{}, wait);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == base.soc);
+        CHECK(test::validate(inst, res).valid());
+    }
+}
+
+TEST_CASE("rectangle: detour instances reach the optimum under every rectangle variant") {
+    const Instance inst = detour_rectangle({3, 6});
     const long long opt = oracle_soc(inst);
     for (const char* v : {"ICBS+r", "WDG+r", "WDG+hrct", "ICBS+r!rect-late", "WDG+hrct!rect-late"}) {
         INFO(v);

@@ -11,6 +11,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
+#include <algorithm>
 #include <map>
 
 #include "cbs/ct_node.hpp"
@@ -79,6 +80,7 @@ struct SplitAudit {
     int checked = 0;  // splits enumerated
     std::map<std::string, int> rules;
     std::string failure;  // first problem found
+    Stats stats;          // of the audited solve
 };
 
 // Solves `inst` with `variant` for at most `node_limit` nodes, checking each split.
@@ -138,7 +140,7 @@ SplitAudit audit_splits(const Instance& inst, const std::string& variant, int no
             }
         }
     };
-    (void)solve(inst, *config_from_name(variant), limits);
+    audit.stats = solve(inst, *config_from_name(variant), limits).stats;
     return audit;
 }
 
@@ -173,7 +175,50 @@ rc::Gen<test::TinyInstance> open_room() {
     });
 }
 
+// Rooms (6x6 to 8x7) built for rectangles with a late entrance: agent 0 starts in a
+// pocket open only downwards and heads up and right, so its Manhattan stretch begins
+// at the pocket's mouth at t = 1; agent 1 starts below and right of it, roughly in
+// step (x - y one off at most), and heads up; a few random walls elsewhere.
+rc::Gen<test::TinyInstance> pocket_room() {
+    return rc::gen::exec([] {
+        const int w = *rc::gen::inRange(6, 9), h = *rc::gen::inRange(6, 8);
+        std::vector<bool> blocked(static_cast<std::size_t>(w * h), false);
+        auto at = [w](int x, int y) { return static_cast<std::size_t>(y * w + x); };
+        const int walls = *rc::gen::inRange(0, 4);
+        for (int i = 0; i < walls; ++i) blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
+        const int px = *rc::gen::inRange(1, 3), py = *rc::gen::inRange(1, 3);
+        blocked[at(px - 1, py)] = blocked[at(px + 1, py)] = blocked[at(px, py - 1)] = true;
+        blocked[at(px, py)] = blocked[at(px, py + 1)] = false;
+        // In step with the mouth (px, py + 1) at t = 1: x - y = px - py - 2 at t = 0.
+        const int qy = *rc::gen::inRange(py + 2, h);
+        const int qx = std::clamp(px - py - 2 + qy + *rc::gen::inRange(-1, 2), px + 1, w - 1);
+        const int gx0 = *rc::gen::inRange(px + 2, w), gy0 = *rc::gen::inRange(0, py + 1);
+        const int gx1 = *rc::gen::inRange(px + 1, w), gy1 = *rc::gen::inRange(0, 2);
+        for (const auto& [x, y] : {std::pair{qx, qy}, {gx0, gy0}, {gx1, gy1}}) blocked[at(x, y)] = false;
+        Instance inst;
+        inst.grid = Grid(w, h, blocked);
+        inst.starts = {inst.grid.cell(px, py), inst.grid.cell(qx, qy)};
+        inst.goals = {inst.grid.cell(gx0, gy0), inst.grid.cell(gx1, gy1)};
+        RC_PRE(inst.goals[0] != inst.goals[1] && inst.starts[1] != inst.goals[0]);
+        return test::TinyInstance{inst};
+    });
+}
+
 }  // namespace
+
+TEST_CASE("properties: rectangle splits with an entrance after time 0 lose no solution (enumerated)") {
+    for (const char* variant : {"ICBS+r", "ICBS+r!rect-late"}) {
+        INFO(variant);
+        rc::prop(std::string("late rectangles of ") + variant, [variant] {
+            const test::TinyInstance t = *pocket_room();
+            const SplitAudit audit = audit_splits(t.instance, variant, 60, 8);
+            RC_CLASSIFY(audit.rules.count("rectangle") > 0, "rectangle split audited");
+            RC_CLASSIFY(audit.stats.rectangle_late_on_schedule > 0, "late entrance on schedule");
+            RC_CLASSIFY(audit.stats.rectangle_late_guarded > 0, "late entrance guarded");
+            RC_ASSERT(audit.failure == "");
+        });
+    }
+}
 
 TEST_CASE("properties: every split made by the reasoning variants loses no solution (enumerated)") {
     for (const char* variant : {"ICBS+rct", "ICBS+hrct", "WDG+rct", "ICBS+rct!rect-late"}) {
@@ -192,7 +237,7 @@ TEST_CASE("properties: every split made by the reasoning variants loses no solut
 // split, e.g. RC_PARAMS="max_success=100000" property_tests "[.explore]".
 TEST_CASE("explore: the unguarded rectangle split", "[.explore]") {
     rc::prop("unguarded", [] {
-        const test::TinyInstance t = *open_room();
+        const test::TinyInstance t = *rc::gen::oneOf(open_room(), pocket_room());
         const SplitAudit audit = audit_splits(t.instance, "ICBS+r!unsafe:rectangle-unguarded", 60, 8);
         for (const auto& [rule, n] : audit.rules) RC_CLASSIFY(n > 0, rule);
         RC_ASSERT(audit.failure == "");
