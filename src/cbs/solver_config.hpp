@@ -39,9 +39,10 @@ struct SolverConfig {
     // ICBS family (ICBS, CG, DG, WDG, as in CBSH2-RTC); "!no-bp" turns it off, "!bp"
     // turns it on for CBS.
     bool bypass = false;
-    // Rectangle reasoning also on segments that enter after time 0 (with the entrance
-    // guard, up to four children; tag "!rect-late"). Off by default: on movingai-100 the
-    // extra children cost more nodes than the rectangles save (docs/RESULTS.md).
+    // Rectangle reasoning also on segments that enter after time 0 with the agent off
+    // schedule (with the entrance guard, up to four children; tag "!rect-late"; late
+    // entrances on schedule split in two without it). Off by default: on movingai-100
+    // the extra children cost more nodes than the rectangles save (docs/RESULTS.md).
     bool rectangle_late_entrances = false;
     HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
     UnsafeSplit unsafe = UnsafeSplit::kNone;
