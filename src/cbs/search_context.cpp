@@ -45,6 +45,36 @@ const std::vector<int>& SearchContext::distances_from_start(int agent) {
     return d;
 }
 
+const std::vector<int>& SearchContext::distances_to(Cell target) {
+    auto it = to_target_.find(target);
+    if (it == to_target_.end()) {
+        // Bounded: about 4 million cells of distances in all.
+        const std::size_t cap = std::max<std::size_t>(8, (4u << 20) / static_cast<std::size_t>(grid().num_cells()));
+        if (to_target_.size() >= cap) to_target_.clear();
+        it = to_target_.emplace(target, bfs_distances(grid(), target)).first;
+    }
+    return it->second;
+}
+
+int SearchContext::earliest_arrival(const CTNode& node, int agent, Cell target, Cell skip_from) {
+    const int plain = distance_without_move(instance_.starts[agent], target, skip_from);
+    if (plain >= DistanceTable::kUnreachable || !has_constraints(node, agent)) return plain;
+    // The same agent, constraints and question recur at many nodes (a conflict is
+    // classified again in every descendant that still has it).
+    std::string key = constraint_signature(node, agent);
+    for (int x : {agent, target, skip_from}) key.append(reinterpret_cast<const char*>(&x), sizeof x);
+    if (auto it = arrival_cache_.find(key); it != arrival_cache_.end()) return it->second;
+    const ConstraintTable table = table_for(node, agent);
+    // A thousand states at most: past that, the plain distance (also a lower bound).
+    constexpr long long kMaxExpansions = 1024;
+    const int constrained = hocbs::earliest_arrival(grid(), instance_.starts[agent], target, skip_from, table,
+                                                    distances_to(target), kMaxExpansions, plain);
+    const int result = std::max(plain, constrained);
+    if (arrival_cache_.size() >= (1u << 20)) arrival_cache_.clear();
+    arrival_cache_.emplace(std::move(key), result);
+    return result;
+}
+
 bool SearchContext::out_of_time() const { return elapsed_s() > limits_.time_s; }
 
 ConstraintTable SearchContext::table_for(const CTNode& node, int agent,

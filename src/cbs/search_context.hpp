@@ -68,6 +68,12 @@ public:
     // BFS distances from `agent`'s start to every cell (computed on first use): the
     // earliest time the agent can be anywhere, whatever its constraints.
     const std::vector<int>& distances_from_start(int agent);
+    // BFS distances from every cell to `target` (memoised for the solve).
+    const std::vector<int>& distances_to(Cell target);
+    // The earliest time `agent` can be at `target` under `node`'s constraints, never
+    // using the move skip_from -> target: a lower bound on the first arrival of every
+    // path that obeys them (the plain distance when the search is cut short).
+    int earliest_arrival(const CTNode& node, int agent, Cell target, Cell skip_from = kNoCell);
     bool out_of_time() const;
     double elapsed_s() const;
 
@@ -80,6 +86,8 @@ private:
     std::chrono::steady_clock::time_point start_;
     std::unordered_map<std::uint64_t, int> distance_memo_;
     std::vector<std::vector<int>> from_start_;  // per agent, empty until asked for
+    std::unordered_map<Cell, std::vector<int>> to_target_;  // see distances_to()
+    std::unordered_map<std::string, int> arrival_cache_;    // see earliest_arrival()
     std::unordered_map<std::string, std::vector<int>> deadline_cache_;  // see plan()
     std::unordered_map<std::string, MddPtr> mdd_cache_;
     long long mdd_cache_size_ = 0;                            // MDD nodes held by the cache

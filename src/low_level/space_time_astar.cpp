@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cstdint>
 #include <queue>
+#include <tuple>
+#include <unordered_set>
 
 #include "core/distance_table.hpp"
 
@@ -85,6 +87,44 @@ private:
 };
 
 }  // namespace
+
+int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from, const ConstraintTable& ct,
+                     const std::vector<int>& dist, long long max_expansions, int fallback) {
+    if (!grid.is_free(start) || dist[start] >= DistanceTable::kUnreachable) return DistanceTable::kUnreachable;
+    if (!ct.vertex_allowed(start, 0)) return DistanceTable::kUnreachable;
+    if (start == target) return 0;
+    // After `settle` the constraints no longer depend on time: states merge per cell.
+    const int settle = ct.last_constrained_time() + 1;
+    std::unordered_set<std::uint64_t> seen;
+    auto key = [&](Cell c, int t) {
+        return static_cast<std::uint64_t>(c) * static_cast<std::uint64_t>(settle + 1) +
+               static_cast<std::uint64_t>(std::min(t, settle));
+    };
+    // Smallest t + dist first, then the later t (deeper).
+    using Item = std::tuple<int, int, Cell>;  // (f, -t, cell)
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    open.push({dist[start], 0, start});
+    seen.insert(key(start, 0));
+    long long expansions = 0;
+    while (!open.empty()) {
+        const auto [f, neg_t, c] = open.top();
+        open.pop();
+        // Popped in order of t + dist (a consistent heuristic), so the first time the
+        // target comes out is the earliest arrival.
+        if (c == target) return -neg_t;
+        if (++expansions > max_expansions) return fallback;
+        const int t = -neg_t + 1;
+        auto step = [&](Cell next) {
+            if (next == target && c == skip_from) return;
+            if (!ct.move_allowed(c, next, t)) return;
+            if (dist[next] >= DistanceTable::kUnreachable || !seen.insert(key(next, t)).second) return;
+            open.push({t + dist[next], -t, next});
+        };
+        step(c);
+        for (Cell n : grid.neighbours(c)) step(n);
+    }
+    return DistanceTable::kUnreachable;
+}
 
 std::vector<std::pair<Cell, int>> earliest_blocks(const ConstraintTable& table) {
     std::vector<std::pair<Cell, int>> blocks = table.forever_blocked();

@@ -35,6 +35,16 @@ struct PathRequest {
     const std::vector<int>* deadlines = nullptr;
 };
 
+// The earliest time at which the agent (from `start` at time 0, obeying `constraints`
+// up to that time) can be at `target`, never using the move skip_from -> target
+// (kNoCell: no move excluded); DistanceTable::kUnreachable if it never can.
+// `dist_to_target` are plain BFS distances to the target (the A* heuristic). Past
+// `max_expansions` the search gives up and returns `fallback`, which must be a lower
+// bound itself (e.g. the plain distance): the result is always a lower bound on the
+// first arrival of any path that obeys the constraints.
+int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from, const ConstraintTable& constraints,
+                     const std::vector<int>& dist_to_target, long long max_expansions, int fallback);
+
 // Deadlines from the cells blocked for good (ranges to kForever: other agents' goals
 // that length constraints reserve). deadline[c] is the latest time the agent can be
 // at c and still reach `goal` when only those blocks count, a cell being usable

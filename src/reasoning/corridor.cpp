@@ -118,10 +118,12 @@ std::optional<Corridor> find_corridor(SearchContext& ctx, CTNode& node, const Co
     const Cell x_next_e0 = in1 == chain->end_b ? chain->cells.back() : chain->cells.front();
     // Lower bounds on the first arrivals (plain distances from the starts) and on an
     // arrival not through the chain.
-    const int d1 = ctx.distance_without_move(inst.starts[c.a1], r.e1);
-    const int d2 = ctx.distance_without_move(inst.starts[c.a2], r.e0);
-    const int b1 = ctx.distance_without_move(inst.starts[c.a1], r.e1, x_next_e1);
-    const int b2 = ctx.distance_without_move(inst.starts[c.a2], r.e0, x_next_e0);
+    // Earliest arrivals under the agents' constraints at this node (lower bounds for
+    // every path in the node's subtree).
+    const int d1 = ctx.earliest_arrival(node, c.a1, r.e1);
+    const int d2 = ctx.earliest_arrival(node, c.a2, r.e0);
+    const int b1 = ctx.earliest_arrival(node, c.a1, r.e1, x_next_e1);
+    const int b2 = ctx.earliest_arrival(node, c.a2, r.e0, x_next_e0);
     r.range1_end = std::min<long long>(static_cast<long long>(b1) - 1, static_cast<long long>(d2) + r.length);
     r.range2_end = std::min<long long>(static_cast<long long>(b2) - 1, static_cast<long long>(d1) + r.length);
     // Only a split that excludes both current paths makes progress.

@@ -23,8 +23,10 @@
 //     {range(a1, e_{m+1}, [0, min(b_1 - 1, t_2 + L)])}
 //   | {range(a2, e_0,     [0, min(b_2 - 1, t_1 + L)])}.
 // The split is used only when it excludes both current paths (so the search moves).
-// Distances ignore the CT node's constraints: lower bounds keep the split sound, at
-// the price of ranges that may be shorter than a constrained search would give.
+// t_1, t_2, b_1, b_2 are earliest arrivals under the agents' constraints at the CT
+// node (a space-time search, SearchContext::earliest_arrival; the plain distance when
+// it is cut short): lower bounds for every path that obeys the node's constraints,
+// hence for every solution in the node's subtree, which is what the split must keep.
 #pragma once
 
 #include <optional>

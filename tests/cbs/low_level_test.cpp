@@ -173,6 +173,40 @@ TEST_CASE("low level: space-time A* matches BFS of the space-time graph") {
     });
 }
 
+TEST_CASE("low level: earliest arrival under constraints matches a layered BFS") {
+    rc::prop("earliest time at a cell, with and without one move into it", [] {
+        const RandomCase c = *random_case();
+        const Cell target = *rc::gen::inRange(0, c.grid.num_cells());
+        RC_PRE(c.grid.is_free(target));
+        const auto nb = c.grid.neighbours(target);
+        const Cell skip = nb.empty() || *rc::gen::arbitrary<bool>() ? kNoCell : nb[0];
+        ConstraintTable table(c.grid, c.goal);
+        for (const Constraint& k : c.constraints) table.add(k);
+        // Layered BFS: the cells the agent can be at at time t, obeying the table.
+        int expected = DistanceTable::kUnreachable;
+        std::vector<char> at(c.grid.num_cells(), 0);
+        if (table.vertex_allowed(c.start, 0)) at[c.start] = 1;
+        for (int t = 0; t <= 40 && expected == DistanceTable::kUnreachable; ++t) {
+            if (at[target]) {
+                expected = t;
+                break;
+            }
+            std::vector<char> next(c.grid.num_cells(), 0);
+            for (Cell u = 0; u < c.grid.num_cells(); ++u) {
+                if (!at[u]) continue;
+                std::vector<Cell> moves{u};
+                for (Cell n : c.grid.neighbours(u)) moves.push_back(n);
+                for (Cell v : moves)
+                    if (!(u == skip && v == target) && table.move_allowed(u, v, t + 1)) next[v] = 1;
+            }
+            at = std::move(next);
+        }
+        const std::vector<int> dist = bfs_distances(c.grid, target);
+        const int got = earliest_arrival(c.grid, c.start, target, skip, table, dist, 1'000'000, -1);
+        RC_ASSERT(got == expected);
+    });
+}
+
 TEST_CASE("low level: a goal constraint after arrival delays the finish") {
     const Instance inst = test::make_instance({"...."}, {{{0, 0}, {2, 0}}});
     const std::vector<int> dist = bfs_distances(inst.grid, inst.goals[0]);

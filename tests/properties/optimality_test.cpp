@@ -92,19 +92,6 @@ auto optimality_property(std::vector<std::string> variants, rc::Gen<test::TinyIn
     };
 }
 
-// Runs a property with its own case budget and a fixed seed (independent of RC_PARAMS)
-// and tells whether RapidCheck found a counterexample.
-template <typename Property>
-bool property_fails(Property&& property, int max_cases, std::uint64_t seed) {
-    rc::detail::TestParams params;
-    params.seed = seed;
-    params.maxSuccess = max_cases;
-    params.maxSize = 100;
-    params.disableShrinking = true;
-    const rc::detail::TestResult result =
-        rc::detail::checkTestable(std::forward<Property>(property), rc::detail::TestMetadata{}, params);
-    return result.template is<rc::detail::FailureResult>();
-}
 
 }  // namespace
 
@@ -174,16 +161,16 @@ TEST_CASE("properties have teeth: the unsafe reproductions are caught by the opt
     // see proofs/README.md, graph G2), which the corridor generator finds.
     // Each check runs at most 500 cases with a fixed seed; the property must fail.
     for (std::uint64_t seed : {1, 2, 3}) {
-        CHECK(property_fails(optimality_property({"ICBS+h!unsafe:no-additional-nodes"},
+        CHECK(test::property_fails(optimality_property({"ICBS+h!unsafe:no-additional-nodes"},
                                                  test::corridor_with_pockets()),
                              500, seed));
         // A split whose second child drops its constraint never resolves the conflict (the
     // search stalls at the node limit on a solvable instance).
-        CHECK(property_fails(optimality_property({"ICBS!unsafe:dropped-constraint"}, test::tiny_instance(3), 300),
+        CHECK(test::property_fails(optimality_property({"ICBS!unsafe:dropped-constraint"}, test::tiny_instance(3), 300),
                              500, seed));
     }
     // And the safe variants pass the very same property with the same budget.
-    CHECK_FALSE(property_fails(optimality_property({"ICBS+h"}, test::corridor_with_pockets()), 200, 1));
+    CHECK_FALSE(test::property_fails(optimality_property({"ICBS+h"}, test::corridor_with_pockets()), 200, 1));
 }
 
 TEST_CASE("properties: the corridor instance of Coq's graph G2 (regression)") {

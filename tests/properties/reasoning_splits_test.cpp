@@ -2,11 +2,11 @@
 // target, corridor and rectangle reasoning): on tiny instances, every split observed
 // during a search is checked by enumeration up to a horizon: every pair of
 // conflict-free paths of the two agents (each from its start to its goal, staying
-// there) satisfies at least one child's constraints, and every child excludes the
-// node's current pair of paths. The split rules of the reasoning modules are not
+// there) that obey the node's constraints satisfies at least one child's constraints,
+// and every child excludes the node's current pair of paths. The split rules of the reasoning modules are not
 // constraint patterns (barriers, ranges, lengths), so this checks them where
-// split_lemmas_test.cpp cannot; the unsafe rectangle reproduction shows the check
-// has teeth.
+// split_lemmas_test.cpp cannot; the unsafe head-on reproductions show the check has
+// teeth (the unguarded rectangle split has not been caught yet: "[.explore]").
 #include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
@@ -96,9 +96,21 @@ SplitAudit audit_splits(const Instance& inst, const std::string& variant, int no
         const Path& pb = node.path(b);
         const int horizon = static_cast<int>(std::max(pa.size(), pb.size())) + 1;
         if (horizon > 9) return;
-        const auto paths_a = all_paths(inst.grid, inst.starts[a], inst.goals[a], horizon, 20000);
-        const auto paths_b = all_paths(inst.grid, inst.starts[b], inst.goals[b], horizon, 20000);
-        if (!paths_a || !paths_b) return;
+        auto all_a = all_paths(inst.grid, inst.starts[a], inst.goals[a], horizon, 20000);
+        auto all_b = all_paths(inst.grid, inst.starts[b], inst.goals[b], horizon, 20000);
+        if (!all_a || !all_b) return;
+        // A split must keep every solution of the node: the paths that obey the node's
+        // constraints (corridor ranges are bounded by searches under them).
+        auto obeying = [&](std::vector<Path> paths, int agent) {
+            ConstraintTable table(inst.grid, inst.goals[agent]);
+            for (const CTNode* n = &node; n != nullptr; n = n->parent)
+                for (const Constraint& c : n->constraints)
+                    if (const std::optional<Constraint> mine = constraint_for(c, agent)) table.add(*mine);
+            std::erase_if(paths, [&](const Path& p) { return !path_satisfies(p, table); });
+            return paths;
+        };
+        const std::optional<std::vector<Path>> paths_a = obeying(std::move(*all_a), a);
+        const std::optional<std::vector<Path>> paths_b = obeying(std::move(*all_b), b);
         ++audit.checked;
         ++audit.rules[split.rule->name];
         const std::string where = split.rule->name + " at " + describe(conflict, inst.grid) + ": ";
@@ -242,4 +254,19 @@ TEST_CASE("explore: the unguarded rectangle split", "[.explore]") {
         for (const auto& [rule, n] : audit.rules) RC_CLASSIFY(n > 0, rule);
         RC_ASSERT(audit.failure == "");
     });
+}
+
+// The audit has teeth: the paper's Lemma 4 as printed and the vertex split without the
+// additional nodes lose solutions, and the enumeration finds such a split (fixed seeds
+// and budgets; without the reproductions the same runs find nothing).
+TEST_CASE("properties have teeth: the split audit catches the unsafe head-on splits") {
+    auto audit_property = [](std::string variant) {
+        return [variant] {
+            const test::TinyInstance t = *rc::gen::oneOf(test::tiny_instance(3), test::corridor_with_pockets());
+            RC_ASSERT(audit_splits(t.instance, variant, 60, 8).failure == "");
+        };
+    };
+    CHECK(test::property_fails(audit_property("ICBS+h!unsafe:lemma4-as-printed"), 1000, 1));
+    CHECK(test::property_fails(audit_property("ICBS+h!unsafe:no-additional-nodes"), 1000, 1));
+    CHECK_FALSE(test::property_fails(audit_property("ICBS+h"), 1000, 1));
 }

@@ -9,8 +9,10 @@
 
 #include <rapidcheck.h>
 
+#include <cstdint>
 #include <ostream>
 #include <sstream>
+#include <utility>
 
 #include "audit/tiny_generators.hpp"
 #include "core/instance.hpp"
@@ -67,6 +69,20 @@ inline rc::Gen<TinyInstance> corridor_with_pockets() {
 // Either kind, half and half.
 inline rc::Gen<TinyInstance> any_tiny_instance() {
     return rc::gen::oneOf(tiny_instance(), corridor_with_pockets());
+}
+
+// Runs a property with its own case budget and a fixed seed (independent of RC_PARAMS)
+// and tells whether RapidCheck found a counterexample.
+template <typename Property>
+bool property_fails(Property&& property, int max_cases, std::uint64_t seed) {
+    rc::detail::TestParams params;
+    params.seed = seed;
+    params.maxSuccess = max_cases;
+    params.maxSize = 100;
+    params.disableShrinking = true;
+    const rc::detail::TestResult result =
+        rc::detail::checkTestable(std::forward<Property>(property), rc::detail::TestMetadata{}, params);
+    return result.template is<rc::detail::FailureResult>();
 }
 
 }  // namespace hocbs::test
