@@ -45,12 +45,14 @@ const std::vector<int>& SearchContext::distances_from_start(int agent) {
     return d;
 }
 
+std::size_t SearchContext::per_cell_cache_entries() const {
+    return std::max<std::size_t>(8, (std::size_t{4} << 20) / static_cast<std::size_t>(grid().num_cells()));
+}
+
 const std::vector<int>& SearchContext::distances_to(Cell target) {
     auto it = to_target_.find(target);
     if (it == to_target_.end()) {
-        // Bounded: about 4 million cells of distances in all.
-        const std::size_t cap = std::max<std::size_t>(8, (4u << 20) / static_cast<std::size_t>(grid().num_cells()));
-        if (to_target_.size() >= cap) to_target_.clear();
+        if (to_target_.size() >= per_cell_cache_entries()) to_target_.clear();
         it = to_target_.emplace(target, bfs_distances(grid(), target)).first;
     }
     return it->second;
@@ -151,9 +153,7 @@ std::optional<Path> SearchContext::plan(const CTNode& node, int agent,
         key.append(reinterpret_cast<const char*>(blocks.data()), blocks.size() * sizeof blocks[0]);
         auto it = deadline_cache_.find(key);
         if (it == deadline_cache_.end()) {
-            // Bounded: about 4 million cells of deadlines in all.
-            const std::size_t cap = std::max<std::size_t>(8, (4u << 20) / static_cast<std::size_t>(grid().num_cells()));
-            if (deadline_cache_.size() >= cap) deadline_cache_.clear();
+            if (deadline_cache_.size() >= per_cell_cache_entries()) deadline_cache_.clear();
             it = deadline_cache_.emplace(std::move(key), deadlines(grid(), request.goal, blocks)).first;
         }
         request.deadlines = &it->second;

@@ -78,6 +78,9 @@ public:
     double elapsed_s() const;
 
 private:
+    // Entries a cache of one int per grid cell may hold (about 4 million cells in all).
+    std::size_t per_cell_cache_entries() const;
+
     const Instance& instance_;
     const DistanceTable& distances_;
     const SolverConfig& config_;

@@ -133,8 +133,8 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node) {
     std::vector<std::pair<int, int>> dependent;
     std::vector<PairEntry*> entries;
     for (const auto& p : pairs) {
+        // (References into an unordered_map stay valid.)
         PairEntry& entry = memo_[key_of(p, signature_of(p.first), signature_of(p.second))];
-        // references into an unordered_map stay valid
         // A pair whose sub-search was cut short at the parent is not searched again:
         // the parent's bound holds here too (the child's constraints on the two agents
         // include the parent's, so its two-agent optimum is no smaller), and searching
