@@ -107,13 +107,14 @@ int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from, 
     seen.insert(key(start, 0));
     long long expansions = 0;
     while (!open.empty()) {
-        const auto [f, neg_t, c] = open.top();
+        const Cell c = std::get<2>(open.top());
+        const int now = -std::get<1>(open.top());
         open.pop();
         // Popped in order of t + dist (a consistent heuristic), so the first time the
         // target comes out is the earliest arrival.
-        if (c == target) return -neg_t;
+        if (c == target) return now;
         if (++expansions > max_expansions) return fallback;
-        const int t = -neg_t + 1;
+        const int t = now + 1;
         auto step = [&](Cell next) {
             if (next == target && c == skip_from) return;
             if (!ct.move_allowed(c, next, t)) return;
