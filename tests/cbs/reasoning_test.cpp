@@ -286,6 +286,34 @@ TEST_CASE("corridor: two agents crossing a one-cell-wide corridor in opposite di
     }
 }
 
+TEST_CASE("corridor: the ranges come from arrivals under the node's constraints") {
+    // The corridor of the test above. Agent 0's range on the right end is the earliest
+    // arrival of agent 1 at the left end plus the corridor length: 7 + 6 without
+    // constraints. A root constraint that keeps agent 1 off (7,1) at t = 1 makes it wait
+    // (the way around its area is longer), so it arrives at t = 8 at the earliest, and
+    // agent 0's range grows to 14; agent 1's range stays 7 + 6.
+    const Instance inst = test::make_instance({"..@@@@@..", ".........", "..@@@@@.."},
+                                              {{{0, 1}, {8, 1}}, {{8, 1}, {0, 1}}});
+    for (const bool delayed : {false, true}) {
+        INFO("agent 1 delayed: " << delayed);
+        std::vector<Constraint> root;
+        if (delayed) root.push_back(Constraint::vertex(1, inst.grid.cell(7, 1), 1));
+        const auto r = classified_root(inst, "ICBS+c", root);
+        REQUIRE(r);
+        const Conflict* cc = nullptr;
+        for (const Conflict& c : r->node->conflicts)
+            if (c.kind == ConflictKind::kCorridor) cc = &c;
+        REQUIRE(cc != nullptr);
+        const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, *cc);
+        REQUIRE(corridor);
+        const int range0 = corridor->a1 == 0 ? corridor->range1_end : corridor->range2_end;
+        const int range1 = corridor->a1 == 0 ? corridor->range2_end : corridor->range1_end;
+        CHECK(range0 == (delayed ? 14 : 13));
+        CHECK(range1 == 13);
+        CHECK(r->ctx->earliest_arrival(*r->node, 1, inst.grid.cell(1, 1)) == (delayed ? 8 : 7));
+    }
+}
+
 TEST_CASE("corridor: a corridor with a way around is split only up to the detour") {
     // The same corridor, but a route over the top (row 0 is open) lets a0 reach the far
     // end in 11 moves without the corridor: the range on it stops before that.
