@@ -141,11 +141,12 @@ TEST_CASE("rectangle: +r reaches the optimum with far fewer CT nodes in open roo
 
 namespace {
 
-// The rectangle conflict of a classified root (null if none was found).
-const Conflict* rectangle_conflict(const test::Root& r) {
+// The last conflict of the given kind at a classified root (null if there is none).
+const Conflict* conflict_of_kind(const test::Root& r, ConflictKind kind) {
+    const Conflict* found = nullptr;
     for (const Conflict& c : r.node->conflicts)
-        if (c.kind == ConflictKind::kRectangle) return &c;
-    return nullptr;
+        if (c.kind == kind) found = &c;
+    return found;
 }
 
 // Every child of the split forbids the current plan.
@@ -176,7 +177,7 @@ TEST_CASE("rectangle: a segment after a detour is on schedule and splits in two 
     for (const char* variant : {"ICBS+r", "ICBS+r!rect-late"}) {
         INFO(variant);
         const auto r = classified_root(inst, variant);
-        const Conflict* rc = rectangle_conflict(*r);
+        const Conflict* rc = conflict_of_kind(*r, ConflictKind::kRectangle);
         REQUIRE(rc != nullptr);
         CHECK(rc->cls == ConflictClass::kCardinal);
         const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, *rc);
@@ -201,10 +202,10 @@ TEST_CASE("rectangle: a delayed entrance is guarded (!rect-late) and not used by
     const std::vector<Constraint> wait{Constraint::vertex(0, inst.grid.cell(1, 3), 1)};
     const auto plain = classified_root(inst, "ICBS+r", wait);
     REQUIRE(plain);
-    CHECK(rectangle_conflict(*plain) == nullptr);
+    CHECK(conflict_of_kind(*plain, ConflictKind::kRectangle) == nullptr);
     const auto r = classified_root(inst, "ICBS+r!rect-late", wait);
     REQUIRE(r);
-    const Conflict* rc = rectangle_conflict(*r);
+    const Conflict* rc = conflict_of_kind(*r, ConflictKind::kRectangle);
     REQUIRE(rc != nullptr);
     const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, *rc);
     REQUIRE(rect);
@@ -251,9 +252,7 @@ TEST_CASE("corridor: two agents crossing a one-cell-wide corridor in opposite di
     const Instance inst = test::make_instance({"..@@@@@..", ".........", "..@@@@@.."},
                                               {{{0, 1}, {8, 1}}, {{8, 1}, {0, 1}}});
     const auto r = classified_root(inst, "ICBS+c");
-    const Conflict* cc = nullptr;
-    for (const Conflict& c : r->node->conflicts)
-        if (c.kind == ConflictKind::kCorridor) cc = &c;
+    const Conflict* cc = conflict_of_kind(*r, ConflictKind::kCorridor);
     REQUIRE(cc != nullptr);
     CHECK(cc->cls == ConflictClass::kCardinal);
     const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, *cc);
@@ -300,9 +299,7 @@ TEST_CASE("corridor: the ranges come from arrivals under the node's constraints"
         if (delayed) root.push_back(Constraint::vertex(1, inst.grid.cell(7, 1), 1));
         const auto r = classified_root(inst, "ICBS+c", root);
         REQUIRE(r);
-        const Conflict* cc = nullptr;
-        for (const Conflict& c : r->node->conflicts)
-            if (c.kind == ConflictKind::kCorridor) cc = &c;
+        const Conflict* cc = conflict_of_kind(*r, ConflictKind::kCorridor);
         REQUIRE(cc != nullptr);
         const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, *cc);
         REQUIRE(corridor);
@@ -344,9 +341,7 @@ TEST_CASE("corridor: agents that start inside the corridor (start corridors)") {
     const Instance inst = test::make_instance({"..@@@@@..", ".........", "..@@@@@.."},
                                               {{{0, 1}, {8, 1}}, {{4, 1}, {0, 0}}});
     const auto r = classified_root(inst, "ICBS+c");
-    const Conflict* cc = nullptr;
-    for (const Conflict& c : r->node->conflicts)
-        if (c.kind == ConflictKind::kCorridor) cc = &c;
+    const Conflict* cc = conflict_of_kind(*r, ConflictKind::kCorridor);
     REQUIRE(cc != nullptr);
     const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, *cc);
     REQUIRE(corridor);
