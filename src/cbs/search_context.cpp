@@ -288,7 +288,9 @@ void SearchContext::classify(CTNode& node) {
                 c.cls = classify_cardinality(c, mdd(node, c.a1), mdd(node, c.a2));
             }
             // Target conflicts first (their split resolves every later conflict with
-            // the parked agent), then the head-on classes, then rectangles.
+            // the parked agent), then corridors (pseudo-corridors included, which did
+            // better ahead of the head-on classes than after them: docs/RESULTS.md),
+            // then the head-on classes, then rectangles.
             const bool target = config_.target && classify_target(*this, node, c);
             const bool corridor = !target && config_.corridor && classify_corridor(*this, node, c);
             if (!target && !corridor && config_.head_on) classify_head_on(*this, node, c);

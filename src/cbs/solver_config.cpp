@@ -22,6 +22,7 @@ std::string SolverConfig::name() const {
     if (bypass != prioritize_conflicts) out += bypass ? "!bp" : "!no-bp";
     if (!interleaved_open) out += "!one-order";
     if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded) out += "!rect-late";
+    if (corridor && !pseudo_corridor) out += "!no-pseudo";
     if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
     if (heuristic == Heuristic::kWDG && wdg_pair_node_limit != SolverConfig{}.wdg_pair_node_limit)
         out += "!pair-nodes=" + std::to_string(wdg_pair_node_limit);
@@ -80,6 +81,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
             config.interleaved_open = false;
         } else if (tag == "rect-late" && config.rectangle) {
             config.rectangle_late_entrances = true;
+        } else if (tag == "no-pseudo" && config.corridor) {
+            config.pseudo_corridor = false;
         } else if (tag.starts_with("pair-nodes=") && config.heuristic == Heuristic::kWDG) {
             const std::string_view digits = tag.substr(std::string_view("pair-nodes=").size());
             int n = 0;

@@ -127,10 +127,54 @@ std::optional<Corridor> target_corridor(SearchContext& ctx, CTNode& node, const 
     return r;
 }
 
-}  // namespace
+// The pseudo-corridor of corridor.hpp (the corridor lemma with no chain cells, on
+// the edge e_0 - e_1 the two agents cross in opposite directions), if both MDDs are
+// single cells around the crossing and the split excludes both current paths.
+std::optional<Corridor> pseudo_corridor(SearchContext& ctx, CTNode& node, const Conflict& c) {
+    if (c.t == 0) return std::nullopt;
+    const Path& p1 = node.path(c.a1);
+    const Path& p2 = node.path(c.a2);
+    const int t = c.t;
+    // a1 crosses e0 -> e1, a2 crosses e1 -> e0; `last` is the last time step whose
+    // cells the MDDs must pin down.
+    Cell e0 = kNoCell, e1 = kNoCell;
+    int last = t;
+    if (c.type == ConflictType::kVertex) {
+        // a1: x -> v -> y and a2: y -> v -> x around the vertex v at t (neither done).
+        if (static_cast<int>(p1.size()) <= t + 1 || static_cast<int>(p2.size()) <= t + 1) return std::nullopt;
+        const Cell v = c.u, x = p1[t - 1], y = p1[t + 1];
+        if (x == v || y == v || x == y || p2[t - 1] != y || p2[t + 1] != x) return std::nullopt;
+        e0 = v;
+        e1 = y;
+        last = t + 1;
+    } else {
+        e0 = c.u;  // a1 moves u -> v at t, a2 v -> u
+        e1 = c.v;
+    }
+    const Mdd& m1 = ctx.mdd(node, c.a1);
+    const Mdd& m2 = ctx.mdd(node, c.a2);
+    for (int s = t - 1; s <= last; ++s) {
+        if (!m1.singleton_at(cell_at(p1, s), s) || !m2.singleton_at(cell_at(p2, s), s)) return std::nullopt;
+    }
+    Corridor r;
+    r.a1 = c.a1;
+    r.a2 = c.a2;
+    r.e0 = e0;
+    r.e1 = e1;
+    r.length = 1;
+    r.pseudo = true;
+    const int d1 = ctx.earliest_arrival(node, c.a1, e1);
+    const int d2 = ctx.earliest_arrival(node, c.a2, e0);
+    const int b1 = ctx.earliest_arrival(node, c.a1, e1, e0);
+    const int b2 = ctx.earliest_arrival(node, c.a2, e0, e1);
+    r.range1_end = std::min<long long>(static_cast<long long>(b1) - 1, static_cast<long long>(d2) + 1);
+    r.range2_end = std::min<long long>(static_cast<long long>(b2) - 1, static_cast<long long>(d1) + 1);
+    if (first_visit(p1, e1) > r.range1_end || first_visit(p2, e0) > r.range2_end) return std::nullopt;
+    return r;
+}
 
-std::optional<Corridor> find_corridor(SearchContext& ctx, CTNode& node, const Conflict& c) {
-    PhaseTimer timer(ctx.stats().time_reasoning_s);
+// The corridor or target corridor in the chain of degree-2 cells at the conflict.
+std::optional<Corridor> chain_corridor(SearchContext& ctx, CTNode& node, const Conflict& c) {
     const Grid& grid = ctx.grid();
     const Instance& inst = ctx.instance();
     Cell inside = kNoCell;
@@ -194,6 +238,15 @@ std::optional<Corridor> find_corridor(SearchContext& ctx, CTNode& node, const Co
     return r;
 }
 
+}  // namespace
+
+std::optional<Corridor> find_corridor(SearchContext& ctx, CTNode& node, const Conflict& c) {
+    PhaseTimer timer(ctx.stats().time_reasoning_s);
+    if (std::optional<Corridor> r = chain_corridor(ctx, node, c)) return r;
+    if (ctx.config().pseudo_corridor) return pseudo_corridor(ctx, node, c);
+    return std::nullopt;
+}
+
 bool classify_corridor(SearchContext& ctx, CTNode& node, Conflict& c) {
     const std::optional<Corridor> r = find_corridor(ctx, node, c);
     if (!r) return false;
@@ -222,6 +275,15 @@ const SplitRule& corridor_rule() {
     return rule;
 }
 
+const SplitRule& pseudo_corridor_rule() {
+    static const SplitRule rule{
+        "pseudo_corridor", RuleConflict::kVertex,
+        "pseudo-corridor (CBSH2-RTC's name; the corridor lemma of reasoning/corridor.hpp with no chain "
+        "cells, L = 1): {range(a_1, e_1, [0, min(b_1 - 1, t_2 + 1)])} | {range(a_2, e_0, [0, min(b_2 - 1, t_1 + 1)])}",
+        "", true, {}};
+    return rule;
+}
+
 const SplitRule& target_corridor_rule() {
     static const SplitRule rule{
         "target_corridor", RuleConflict::kVertex,
@@ -236,7 +298,7 @@ Split split_corridor(const Corridor& r) {
         return {&target_corridor_rule(),
                 {{Constraint::range(r.a1, r.e1, 0, r.range1_end)},
                  {Constraint::length_min(r.a2, r.e0, r.min_cost2 - 1)}}};
-    return {&corridor_rule(),
+    return {r.pseudo ? &pseudo_corridor_rule() : &corridor_rule(),
             {{Constraint::range(r.a1, r.e1, 0, r.range1_end)}, {Constraint::range(r.a2, r.e0, 0, r.range2_end)}}};
 }
 

@@ -28,6 +28,17 @@
 // it is cut short): lower bounds for every path that obeys the node's constraints,
 // hence for every solution in the node's subtree, which is what the split must keep.
 //
+// Pseudo-corridors (CBSH2-RTC's name: the lemma with no chain cells, m = 0, L = 1).
+// Let a1 cross from e_0 to the adjacent e_1 while a2 crosses back: a swap on the edge,
+// or a meeting at e_0 at t with a1 at e_1 at t + 1 where a2 was at t - 1. The proof
+// above holds as it stands: an arrival at e_1 before b_1 (the earliest arrival without
+// the move e_0 -> e_1) is that move, so p_1 = A_1 - 1 and likewise p_2 = A_2 - 1. If
+// [A_1 - 1, A_1] and [A_2 - 1, A_2] overlap, then A_1 = A_2 (a swap), A_2 = A_1 + 1
+// (both at e_1 at A_1) or A_1 = A_2 + 1 (both at e_0 at A_2). So A_2 >= A_1 + 2 or
+// A_1 >= A_2 + 2, and the corridor split with L = 1 keeps every solution. As in
+// CBSH2-RTC, hocbs tries it only where no chain corridor is found and both MDDs are
+// single cells from t - 1 to the crossing (a conflict that is then cardinal).
+//
 // Target corridors (the goal of one agent inside the chain; hocbs's form of the
 // "start-target" corridors of the AIJ paper). Let a_h's goal g = x_j be in the chain,
 // a_p cross toward the end f = e_{m+1} (so k = m + 1 - j moves separate g from f),
@@ -78,6 +89,7 @@ struct Corridor {
     // [0, range1_end]} | {a2's cost >= min_cost2}; e0 is then a2's goal.
     bool target = false;
     int min_cost2 = 0;
+    bool pseudo = false;  // a pseudo-corridor: no chain cells, e0 and e1 adjacent
 };
 
 // The corridor conflict behind c at `node`, or nullopt.
@@ -90,6 +102,7 @@ bool classify_corridor(SearchContext& ctx, CTNode& node, Conflict& c);
 
 const SplitRule& corridor_rule();  // "corridor": the two range children above
 const SplitRule& target_corridor_rule();  // "target_corridor": range | length, above
+const SplitRule& pseudo_corridor_rule();  // "pseudo_corridor": the corridor split with L = 1
 
 Split split_corridor(SearchContext& ctx, CTNode& node, const Conflict& c);
 Split split_corridor(const Corridor& corridor);

@@ -163,6 +163,12 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+r!rect-late")->name() == "WDG+r!rect-late");
     CHECK_FALSE(config_from_name("WDG+r")->rectangle_late_entrances);
     CHECK_FALSE(config_from_name("WDG!rect-late"));
+    // Pseudo-corridors: on with corridor reasoning, a tag turns them off.
+    CHECK(config_from_name("WDG+rct")->pseudo_corridor);
+    CHECK_FALSE(config_from_name("WDG+rct!no-pseudo")->pseudo_corridor);
+    CHECK(config_from_name("WDG+rct!no-pseudo")->name() == "WDG+rct!no-pseudo");
+    CHECK(config_from_name("WDG+rct")->name() == "WDG+rct");
+    CHECK_FALSE(config_from_name("WDG+rt!no-pseudo"));
     // WDG's pair node limit.
     CHECK(config_from_name("WDG+hr!pair-nodes=4")->wdg_pair_node_limit == 4);
     CHECK(config_from_name("WDG+hr!pair-nodes=4")->name() == "WDG+hr!pair-nodes=4");

@@ -401,3 +401,51 @@ TEST_CASE("corridor: agents that start inside the corridor (start corridors)") {
     const auto r2 = classified_root(apart, "ICBS+c");
     for (const Conflict& c : r2->node->conflicts) CHECK(c.kind != ConflictKind::kCorridor);
 }
+
+TEST_CASE("corridor: two agents meeting head-on in the open (pseudo-corridor)") {
+    // A 7x3 open room; a0 goes along row 1 from (0,1) to (6,1), a1 back. Each has one
+    // shortest path, so both MDDs are single cells everywhere and they meet at (3,1)
+    // at t = 3, a0 going on to (4,1) where a1 came from: a corridor of no cells on the
+    // edge (3,1) - (4,1). Arrivals: a0 at (4,1) 4, a1 at (3,1) 3; without the edge
+    // a0 needs 6 (around by row 0 or 2) and a1 5. So a0 is kept off (4,1) during
+    // [0, min(6 - 1, 3 + 1)] and a1 off (3,1) during [0, min(5 - 1, 4 + 1)].
+    const Instance inst =
+        test::make_instance({".......", ".......", "......."}, {{{0, 1}, {6, 1}}, {{6, 1}, {0, 1}}});
+    const auto r = classified_root(inst, "ICBS+c");
+    const Conflict* cc = conflict_of_kind(*r, ConflictKind::kCorridor);
+    REQUIRE(cc != nullptr);
+    CHECK(cc->cls == ConflictClass::kCardinal);
+    const std::optional<Corridor> corridor = find_corridor(*r->ctx, *r->node, *cc);
+    REQUIRE(corridor);
+    CHECK(corridor->pseudo);
+    CHECK(corridor->length == 1);
+    CHECK(corridor->a1 == 0);
+    CHECK(corridor->e0 == inst.grid.cell(3, 1));
+    CHECK(corridor->e1 == inst.grid.cell(4, 1));
+    CHECK(corridor->range1_end == 4);
+    CHECK(corridor->range2_end == 4);
+    const Split split = split_corridor(*corridor);
+    CHECK(split.rule->name == "pseudo_corridor");
+    for (const auto& child : split.children) {
+        REQUIRE(child.size() == 1);
+        const int agent = child[0].agent;
+        const std::optional<Path> p = r->ctx->plan(*r->node, agent, child);
+        REQUIRE(p);
+        CHECK(path_cost(*p, inst.goals[agent]) >= 7);
+    }
+    // Without the switch the conflict stays a plain cardinal conflict.
+    const auto off = classified_root(inst, "ICBS+c!no-pseudo");
+    CHECK(conflict_of_kind(*off, ConflictKind::kCorridor) == nullptr);
+    const long long opt = oracle_soc(inst);
+    CHECK(opt == 14);
+    for (const char* v : {"ICBS+c", "WDG+c", "WDG+rct", "WDG+hrct"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == opt);
+        CHECK(res.stats.splits.count("pseudo_corridor") >= 1);
+    }
+    const Result plain = solve_checked(inst, "ICBS+c!no-pseudo");
+    CHECK(plain.soc == opt);
+    CHECK(plain.stats.splits.count("pseudo_corridor") == 0);
+}

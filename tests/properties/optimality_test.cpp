@@ -33,6 +33,8 @@ std::vector<std::string> variants_under_test() {
     // The open list with one order only (both orders are interleaved by default).
     names.push_back("WDG+hrct!one-order");
     names.push_back("ICBS!one-order");
+    // Corridor reasoning without pseudo-corridors (on by default with "+c").
+    names.push_back("WDG+hrct!no-pseudo");
     return names;
 }
 
