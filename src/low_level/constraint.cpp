@@ -44,11 +44,13 @@ void ConstraintTable::add(const Constraint& c) {
     switch (c.kind) {
         case ConstraintKind::kVertex:
             vertex_.insert(key(c.cell, c.t));
+            vertex_cells_.set(c.cell);
             last_time_ = std::max(last_time_, c.t);
             if (c.cell == goal_) goal_blocked_until_ = std::max(goal_blocked_until_, c.t);
             break;
         case ConstraintKind::kEdge:
             edge_.insert({c.cell, c.cell2, c.t});
+            edge_cells_.set(c.cell);
             last_time_ = std::max(last_time_, c.t);
             // Waiting at the goal from t-1 to t is forbidden: the agent cannot be
             // there for good before t.
@@ -64,6 +66,7 @@ void ConstraintTable::add(const Constraint& c) {
             break;
         case ConstraintKind::kRange:
             ranges_[c.cell].emplace_back(c.t, c.t2);
+            range_cells_.set(c.cell);
             if (c.t2 >= kForever) forever_.emplace_back(c.cell, c.t);
             if (c.t2 < kForever) last_time_ = std::max(last_time_, c.t2);
             else last_time_ = std::max(last_time_, c.t);
@@ -82,6 +85,7 @@ void ConstraintTable::add(const Constraint& c) {
                 if (t < 0) break;
                 const Cell v = grid_->cell(to.x + d * dx, to.y + d * dy);
                 vertex_.insert(key(v, t));
+                vertex_cells_.set(v);
                 if (v == goal_) goal_blocked_until_ = std::max(goal_blocked_until_, t);
             }
             last_time_ = std::max(last_time_, c.t);
@@ -104,8 +108,8 @@ bool ConstraintTable::vertex_allowed(Cell v, int t) const {
         if (auto it = positive_.find(t); it != positive_.end() && it->second != v) return false;
     }
     if (t >= length_max_ && v != goal_) return false;
-    if (!vertex_.empty() && vertex_.count(key(v, t))) return false;
-    if (!ranges_.empty()) {
+    if (vertex_cells_.may_contain(v) && vertex_.count(key(v, t))) return false;
+    if (range_cells_.may_contain(v)) {
         if (auto it = ranges_.find(v); it != ranges_.end()) {
             for (auto [t1, t2] : it->second) {
                 if (t1 <= t && t <= t2) return false;
@@ -118,7 +122,7 @@ bool ConstraintTable::vertex_allowed(Cell v, int t) const {
 bool ConstraintTable::move_allowed(Cell u, Cell v, int t) const {
     if (count_ == 0) return true;
     if (!vertex_allowed(v, t)) return false;
-    return edge_.empty() || !edge_.count({u, v, t});
+    return !edge_cells_.may_contain(u) || !edge_.count({u, v, t});
 }
 
 int ConstraintTable::earliest_finish() const {

@@ -98,8 +98,17 @@ private:
         return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) << 32) |
                static_cast<std::uint32_t>(t);
     }
+    // A 256-bit filter of the cells that have vertex (or barrier) constraints, range
+    // constraints or edge constraints out of them: most queries are for cells with
+    // none, and the filter answers those without a hash look-up.
+    struct CellFilter {
+        std::uint64_t words[4] = {0, 0, 0, 0};
+        void set(Cell v) { words[(v >> 6) & 3] |= std::uint64_t{1} << (v & 63); }
+        bool may_contain(Cell v) const { return (words[(v >> 6) & 3] >> (v & 63)) & 1; }
+    };
     const Grid* grid_ = nullptr;
     Cell goal_ = kNoCell;
+    CellFilter vertex_cells_, range_cells_, edge_cells_;
     int count_ = 0;
     int last_time_ = 0;
     int length_min_ = 0;         // cost must be >= this
