@@ -2,8 +2,9 @@
 // can break ties toward paths with fewer conflicts (Standley 2010; used by all CBS
 // variants). An agent occupies its last cell forever after its path ends. Paths can
 // be added and removed again, so that one table follows the high level from node to
-// node with only the paths that changed. Per cell it keeps a short list of events
-// (occupied at t, entered at t from a cell, parked from t): queries scan one list.
+// node with only the paths that changed. Per cell it keeps short lists of events
+// (occupied at t; entered at t from a cell; parked from t): a query scans the lists
+// of one cell that it needs.
 #pragma once
 
 #include <map>
@@ -30,25 +31,25 @@ public:
     bool empty() const { return ends_.empty(); }
 
 private:
-    static constexpr Cell kOccupied = -2;  // Event::from of "at the cell at t"
-    static constexpr Cell kParked = -3;    // Event::from of "at the cell from t on"
-    struct Event {
-        int t;
-        Cell from;  // a cell: entered from it at t; or kOccupied / kParked
-        bool operator==(const Event&) const = default;
+    // Per touched cell: the times agents are at it before their paths end, the moves
+    // into it (time, from), and the end times of the paths parked on it. Unsorted;
+    // removal swaps with the last entry.
+    struct CellEvents {
+        std::vector<int> at;
+        std::vector<std::pair<int, Cell>> entered;
+        std::vector<int> parked;
     };
-    // Calls apply(cell, event) for every event of the path.
-    template <class Apply>
-    static void for_each_event(const Path& path, Apply apply);
-    void add(Cell v, Event e);
-    void remove(Cell v, Event e);
-    const std::vector<Event>* events(Cell v) const {
+    // Calls on_at(cell, t), on_enter(cell, t, from) and on_park(cell, t) for the path.
+    template <class At, class Enter, class Park>
+    static void for_each_event(const Path& path, At on_at, Enter on_enter, Park on_park);
+    CellEvents& events_for_update(Cell v);
+    const CellEvents* events(Cell v) const {
         if (v < 0 || v >= static_cast<Cell>(slot_.size()) || slot_[v] < 0) return nullptr;
         return &lists_[slot_[v]];
     }
-    std::vector<int> slot_;                  // cell -> index in lists_, -1 if none yet
-    std::vector<std::vector<Event>> lists_;  // events per touched cell
-    std::map<int, int> ends_;                // path end -> count
+    std::vector<int> slot_;          // cell -> index in lists_, -1 if none yet
+    std::vector<CellEvents> lists_;  // events per touched cell
+    std::map<int, int> ends_;        // path end -> count
 };
 
 }  // namespace hocbs
