@@ -8,6 +8,17 @@
 
 namespace hocbs {
 
+namespace {
+
+// Inserts x into the sorted vector unless it is there already.
+template <class T>
+void insert_sorted(std::vector<T>& v, const T& x) {
+    const auto it = std::lower_bound(v.begin(), v.end(), x);
+    if (it == v.end() || *it != x) v.insert(it, x);
+}
+
+}  // namespace
+
 std::optional<Constraint> constraint_for(const Constraint& c, int agent) {
     if (c.agent == agent) return c;
     if (c.kind == ConstraintKind::kLengthMax) return Constraint::range(agent, c.cell, c.t, kForever);
@@ -43,13 +54,13 @@ void ConstraintTable::add(const Constraint& c) {
     ++count_;
     switch (c.kind) {
         case ConstraintKind::kVertex:
-            vertex_.insert(key(c.cell, c.t));
+            insert_sorted(vertex_, key(c.cell, c.t));
             vertex_cells_.set(c.cell);
             last_time_ = std::max(last_time_, c.t);
             if (c.cell == goal_) goal_blocked_until_ = std::max(goal_blocked_until_, c.t);
             break;
         case ConstraintKind::kEdge:
-            edge_.insert({c.cell, c.cell2, c.t});
+            insert_sorted(edge_, EdgeKey{c.cell, c.cell2, c.t});
             edge_cells_.set(c.cell);
             last_time_ = std::max(last_time_, c.t);
             // Waiting at the goal from t-1 to t is forbidden: the agent cannot be
@@ -59,13 +70,16 @@ void ConstraintTable::add(const Constraint& c) {
             break;
         case ConstraintKind::kPositive:
             // Two positive constraints at one time on different cells: no path at all.
-            if (auto [it, fresh] = positive_.emplace(c.t, c.cell); !fresh && it->second != c.cell)
-                contradictory_ = true;
+        {
+            const auto it = std::lower_bound(positive_.begin(), positive_.end(), std::pair<int, Cell>(c.t, kNoCell));
+            if (it == positive_.end() || it->first != c.t) positive_.insert(it, {c.t, c.cell});
+            else if (it->second != c.cell) contradictory_ = true;
+        }
             last_time_ = std::max(last_time_, c.t);
             if (c.cell != goal_) last_positive_elsewhere_ = std::max(last_positive_elsewhere_, c.t);
             break;
         case ConstraintKind::kRange:
-            ranges_[c.cell].emplace_back(c.t, c.t2);
+            insert_sorted(ranges_, Range{c.cell, c.t, c.t2});
             range_cells_.set(c.cell);
             if (c.t2 >= kForever) forever_.emplace_back(c.cell, c.t);
             if (c.t2 < kForever) last_time_ = std::max(last_time_, c.t2);
@@ -84,7 +98,7 @@ void ConstraintTable::add(const Constraint& c) {
                 const int t = c.t - d;
                 if (t < 0) break;
                 const Cell v = grid_->cell(to.x + d * dx, to.y + d * dy);
-                vertex_.insert(key(v, t));
+                insert_sorted(vertex_, key(v, t));
                 vertex_cells_.set(v);
                 if (v == goal_) goal_blocked_until_ = std::max(goal_blocked_until_, t);
             }
@@ -105,15 +119,15 @@ void ConstraintTable::add(const Constraint& c) {
 bool ConstraintTable::vertex_allowed(Cell v, int t) const {
     if (count_ == 0) return true;
     if (!positive_.empty()) {
-        if (auto it = positive_.find(t); it != positive_.end() && it->second != v) return false;
+        const auto it = std::lower_bound(positive_.begin(), positive_.end(), std::pair<int, Cell>(t, kNoCell));
+        if (it != positive_.end() && it->first == t && it->second != v) return false;
     }
     if (t >= length_max_ && v != goal_) return false;
-    if (vertex_cells_.may_contain(v) && vertex_.count(key(v, t))) return false;
+    if (vertex_cells_.may_contain(v) && std::binary_search(vertex_.begin(), vertex_.end(), key(v, t))) return false;
     if (range_cells_.may_contain(v)) {
-        if (auto it = ranges_.find(v); it != ranges_.end()) {
-            for (auto [t1, t2] : it->second) {
-                if (t1 <= t && t <= t2) return false;
-            }
+        for (auto it = std::lower_bound(ranges_.begin(), ranges_.end(), Range{v, std::numeric_limits<int>::min(), 0});
+             it != ranges_.end() && it->cell == v; ++it) {
+            if (it->t1 <= t && t <= it->t2) return false;
         }
     }
     return true;
@@ -122,7 +136,7 @@ bool ConstraintTable::vertex_allowed(Cell v, int t) const {
 bool ConstraintTable::move_allowed(Cell u, Cell v, int t) const {
     if (count_ == 0) return true;
     if (!vertex_allowed(v, t)) return false;
-    return !edge_cells_.may_contain(u) || !edge_.count({u, v, t});
+    return !edge_cells_.may_contain(u) || !std::binary_search(edge_.begin(), edge_.end(), EdgeKey{u, v, t});
 }
 
 int ConstraintTable::earliest_finish() const {

@@ -10,8 +10,6 @@
 #include <limits>
 #include <optional>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 #include "core/grid.hpp"
@@ -114,23 +112,26 @@ private:
     int length_min_ = 0;         // cost must be >= this
     int length_max_ = kForever;  // cost must be <= this
     int goal_blocked_until_ = -1;  // last time the goal cell itself is forbidden
-    std::unordered_set<std::uint64_t> vertex_;
-    std::unordered_map<Cell, std::vector<std::pair<int, int>>> ranges_;
-    std::vector<std::pair<Cell, int>> forever_;
+    // Sorted flat vectors (a table holds tens of constraints and is built for every
+    // low-level call, so node-based hash containers cost more in allocation than they
+    // save in look-ups).
+    std::vector<std::uint64_t> vertex_;  // key(cell, t)
+    struct Range {
+        Cell cell;
+        int t1;
+        int t2;
+        auto operator<=>(const Range&) const = default;
+    };
+    std::vector<Range> ranges_;
     struct EdgeKey {
         Cell from;
         Cell to;
         int t;
-        bool operator==(const EdgeKey&) const = default;
+        auto operator<=>(const EdgeKey&) const = default;
     };
-    struct EdgeKeyHash {
-        std::size_t operator()(const EdgeKey& e) const {
-            std::uint64_t h = key(e.from, e.t) * 0x9E3779B97F4A7C15ULL;
-            return static_cast<std::size_t>(h ^ (static_cast<std::uint64_t>(e.to) + (h >> 29)));
-        }
-    };
-    std::unordered_set<EdgeKey, EdgeKeyHash> edge_;
-    std::unordered_map<int, Cell> positive_;  // time -> required cell
+    std::vector<EdgeKey> edge_;
+    std::vector<std::pair<int, Cell>> positive_;  // (time, required cell), one per time
+    std::vector<std::pair<Cell, int>> forever_;
     int last_positive_elsewhere_ = -1;
     bool contradictory_ = false;  // positive constraints that no path can meet  // last time a positive constraint is not at the goal
 };
