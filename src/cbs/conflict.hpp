@@ -54,6 +54,14 @@ struct Conflict {
 
 std::string describe(const Conflict& c, const Grid& grid);
 
+// Clears what classification set (class, kind, head-on flags): c is to be classified
+// again.
+inline void forget_class(Conflict& c) {
+    c.cls = ConflictClass::kUnknown;
+    c.kind = ConflictKind::kStandard;
+    c.head_on_for_a1 = c.head_on_for_a2 = false;
+}
+
 // Every vertex and edge conflict between the two paths, in time order, a1 < a2 as
 // given. An agent stays at its last cell after its path ends.
 std::vector<Conflict> find_conflicts(int a1, const Path& p1, int a2, const Path& p2);

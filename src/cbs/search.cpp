@@ -210,7 +210,14 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
         child->paths[a] = std::make_shared<const Path>(std::move(*path));
         replanned.push_back(a);
     }
-    ctx_.update_conflicts(*child, parent.conflicts, replanned);
+    // Agents whose constraints and path are the parent's keep their conflicts' classes.
+    std::vector<char> same_inputs;
+    if (parent.classified) {
+        same_inputs.assign(k, 1);
+        for (int a = 0; a < k; ++a) same_inputs[a] = !affected[a];
+        for (int a : replanned) same_inputs[a] = 0;
+    }
+    ctx_.update_conflicts(*child, parent.conflicts, replanned, same_inputs);
     // Until its own h is computed, the child keeps the parent's f as a lower bound
     // (its solutions are a subset of the parent's).
     child->h = static_cast<int>(std::max<long long>(0, parent.f - child->g));
@@ -262,6 +269,16 @@ bool HighLevel::adopt_bypass(CTNode& node, const std::vector<CTNode*>& children)
         if (child->g != node.g || child->conflicts.size() >= node.conflicts.size()) continue;
         node.paths = child->paths;
         node.conflicts = child->conflicts;
+        // Classes kept in the child hold for the node too (agents whose constraints
+        // the child did not change, with the node's paths); the rest are classified
+        // again under the node's constraints.
+        std::vector<char> touched(ctx_.num_agents(), 0);
+        for (const Constraint& c : child->constraints) {
+            if (c.kind == ConstraintKind::kLengthMax) std::fill(touched.begin(), touched.end(), 1);
+            else touched[c.agent] = 1;
+        }
+        for (Conflict& c : node.conflicts)
+            if (touched[c.a1] || touched[c.a2]) forget_class(c);
         node.classified = false;
         ++ctx_.stats().bypasses;
         for (CTNode* c : children) c->release();

@@ -32,6 +32,10 @@ struct Limits {
     long long memory_mb = 8192;  // approximate memory of the CT
     std::uint64_t seed = 0;      // 0: deterministic first-found tie-breaking among equal conflicts
     SplitObserver on_split;      // optional; not passed on to WDG's sub-searches
+    // Self-check (tests): every conflict classification kept from a parent is
+    // classified afresh and compared; mismatches are counted in
+    // Stats::kept_class_mismatches. Costs a classification per kept conflict.
+    bool check_kept_classes = false;
 };
 
 struct Result {

@@ -235,7 +235,7 @@ const Mdd& SearchContext::mdd(CTNode& node, int agent) {
 }
 
 void SearchContext::update_conflicts(CTNode& node, const std::vector<Conflict>& parent_conflicts,
-                                     const std::vector<int>& replanned) {
+                                     const std::vector<int>& replanned, const std::vector<char>& same_inputs) {
     PhaseTimer timer(stats_.time_conflicts_s);
     std::vector<char> changed(num_agents(), 0);
     for (int a : replanned) changed[a] = 1;
@@ -243,9 +243,7 @@ void SearchContext::update_conflicts(CTNode& node, const std::vector<Conflict>& 
     for (const Conflict& c : parent_conflicts) {
         if (!changed[c.a1] && !changed[c.a2]) {
             Conflict copy = c;
-            copy.cls = ConflictClass::kUnknown;
-            copy.kind = ConflictKind::kStandard;
-            copy.head_on_for_a1 = copy.head_on_for_a2 = false;
+            if (same_inputs.empty() || !same_inputs[c.a1] || !same_inputs[c.a2]) forget_class(copy);
             node.conflicts.push_back(copy);
         }
     }
@@ -279,23 +277,39 @@ std::unique_ptr<CTNode> SearchContext::make_root(const std::vector<Constraint>& 
     return root;
 }
 
+void SearchContext::classify_one(CTNode& node, Conflict& c) {
+    {
+        PhaseTimer timer(stats_.time_conflicts_s);
+        c.cls = classify_cardinality(c, mdd(node, c.a1), mdd(node, c.a2));
+    }
+    // Target conflicts first (their split resolves every later conflict with the
+    // parked agent), then corridors (pseudo-corridors included, which did better ahead
+    // of the head-on classes than after them: docs/RESULTS.md), then the head-on
+    // classes, then rectangles.
+    const bool target = config_.target && classify_target(*this, node, c);
+    const bool corridor = !target && config_.corridor && classify_corridor(*this, node, c);
+    if (!target && !corridor && config_.head_on) classify_head_on(*this, node, c);
+    if (!target && !corridor && config_.rectangle) classify_rectangle(*this, node, c);
+    ++stats_.classified[static_cast<int>(c.cls)];
+}
+
 void SearchContext::classify(CTNode& node) {
     if (node.classified) return;
     if (config_.prioritize_conflicts) {
         for (Conflict& c : node.conflicts) {
-            {
-                PhaseTimer timer(stats_.time_conflicts_s);
-                c.cls = classify_cardinality(c, mdd(node, c.a1), mdd(node, c.a2));
+            if (c.cls == ConflictClass::kUnknown) {
+                classify_one(node, c);
+            } else if (limits_.check_kept_classes) {
+                // Kept from the parent: it must be what classifying it afresh gives.
+                Conflict fresh = c;
+                forget_class(fresh);
+                const Stats saved = stats_;
+                classify_one(node, fresh);
+                stats_ = saved;
+                if (!(fresh == c) || fresh.cls != c.cls || fresh.kind != c.kind ||
+                    fresh.head_on_for_a1 != c.head_on_for_a1 || fresh.head_on_for_a2 != c.head_on_for_a2)
+                    ++stats_.kept_class_mismatches;
             }
-            // Target conflicts first (their split resolves every later conflict with
-            // the parked agent), then corridors (pseudo-corridors included, which did
-            // better ahead of the head-on classes than after them: docs/RESULTS.md),
-            // then the head-on classes, then rectangles.
-            const bool target = config_.target && classify_target(*this, node, c);
-            const bool corridor = !target && config_.corridor && classify_corridor(*this, node, c);
-            if (!target && !corridor && config_.head_on) classify_head_on(*this, node, c);
-            if (!target && !corridor && config_.rectangle) classify_rectangle(*this, node, c);
-            ++stats_.classified[static_cast<int>(c.cls)];
         }
     } else {
         for (Conflict& c : node.conflicts) c.cls = ConflictClass::kUnknown;

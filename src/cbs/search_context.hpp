@@ -59,14 +59,19 @@ public:
     // constraints recur across the tree).
     const Mdd& mdd(CTNode& node, int agent);
     // Recomputes node.conflicts for the given agents against all others, keeping the
-    // parent's conflicts between untouched agents (incremental detection).
+    // parent's conflicts between untouched agents (incremental detection). A kept
+    // conflict also keeps its classification when `same_inputs` is non-empty and true
+    // for both agents: classification is a function of the conflict and the two agents'
+    // paths and constraints, so it is the parent's (classify() skips such conflicts).
     void update_conflicts(CTNode& node, const std::vector<Conflict>& parent_conflicts,
-                          const std::vector<int>& replanned);
+                          const std::vector<int>& replanned, const std::vector<char>& same_inputs = {});
     // A root node: every agent planned (in index order, each avoiding the ones before
     // it) under `constraints`, conflicts detected; null if some agent has no path.
     std::unique_ptr<CTNode> make_root(const std::vector<Constraint>& constraints);
     // ICBS classification by MDD singletons (and the head-on classes when on).
     void classify(CTNode& node);
+    // Classifies one conflict of the node (its class, kind and head-on flags).
+    void classify_one(CTNode& node, Conflict& c);
     // bfs_distance_without_move, memoised for the solve (the reasoning modules ask the
     // same questions at many CT nodes).
     int distance_without_move(Cell from, Cell to, Cell skip_from = kNoCell);

@@ -36,6 +36,7 @@ struct Stats {
     long long head_on_replans = 0;   // condition (3) checks by a bounded search (memoised)
     long long head_on_skipped = 0;   // condition (3) granted by the Section 3.3 acceleration
     long long wdg_pair_solves = 0;   // two-agent sub-problems solved for WDG weights
+    long long kept_class_mismatches = 0;  // with Limits::check_kept_classes (tests); must stay 0
     long long bypasses = 0;          // expansions that adopted a child's paths instead
     // Rectangle splits with an entrance after time 0: on schedule (two children), and
     // guarded ("!rect-late": a child more per guarded entrance).

@@ -84,8 +84,10 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     limits.node_limit = ctx.config().wdg_pair_node_limit;
     limits.time_s = std::max(0.0, ctx.limits().time_s - ctx.elapsed_s());
     limits.memory_mb = ctx.limits().memory_mb;
+    limits.check_kept_classes = ctx.limits().check_kept_classes;
     const DistanceTable distances = ctx.distances().select({a1, a2});
     const Result r = solve_constrained(pair, sub, limits, constraints, &distances);
+    ctx.stats().kept_class_mismatches += r.stats.kept_class_mismatches;
     // An optimal pair cost, or (limit reached) a lower bound on it: admissible either way.
     // The sub-problem's lower bound is at least c1 + c2 + 1 here (the agents are
     // dependent), but a limit may stop it before it proves that.

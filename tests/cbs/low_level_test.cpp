@@ -294,6 +294,39 @@ TEST_CASE("conflict-avoidance table: removing a path undoes adding it") {
     CHECK(cat.edge_conflicts(2, 1, 2) == 0);
 }
 
+// The table against a brute-force count over the paths it holds, after random adds and
+// removals (paths on 6 cells of length 1..6; an agent stays at its last cell).
+TEST_CASE("conflict-avoidance table: counts equal a brute-force count (property)") {
+    rc::prop("vertex_conflicts and edge_conflicts == brute force", [] {
+        const auto paths = *rc::gen::container<std::vector<Path>>(
+            *rc::gen::inRange(1, 6), rc::gen::container<Path>(*rc::gen::inRange(1, 7), rc::gen::inRange(0, 6)));
+        ConflictAvoidanceTable cat(6);
+        std::vector<char> held(paths.size(), 0);
+        const auto ops = *rc::gen::container<std::vector<int>>(
+            *rc::gen::inRange(1, 12), rc::gen::inRange(0, static_cast<int>(paths.size())));
+        for (const int i : ops) {
+            held[i] ? cat.remove_path(paths[i]) : cat.add_path(paths[i]);
+            held[i] = !held[i];
+        }
+        auto at = [](const Path& p, int t) { return p[std::min<std::size_t>(t, p.size() - 1)]; };
+        for (Cell v = 0; v < 6; ++v) {
+            for (int t = 0; t < 9; ++t) {
+                int vertex = 0;
+                for (std::size_t i = 0; i < paths.size(); ++i) vertex += held[i] && at(paths[i], t) == v;
+                RC_ASSERT(cat.vertex_conflicts(v, t) == vertex);
+                for (Cell u = 0; u < 6; ++u) {
+                    if (u == v || t == 0) continue;
+                    // Agents moving v -> u arriving at t (and not waiting).
+                    int edge = 0;
+                    for (std::size_t i = 0; i < paths.size(); ++i)
+                        edge += held[i] && at(paths[i], t - 1) == v && at(paths[i], t) == u;
+                    RC_ASSERT(cat.edge_conflicts(u, v, t) == edge);
+                }
+            }
+        }
+    });
+}
+
 // SearchContext::has_path_within is memoised by agent, constraints, extra constraints
 // and bounds (the head-on identification asks it for many conflicts): every answer,
 // including repeated ones, must be that of a fresh bounded search.

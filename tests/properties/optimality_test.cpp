@@ -174,6 +174,29 @@ TEST_CASE("properties: same instance, config and seed give the same plan and cou
     });
 }
 
+// A child keeps the classification of its parent's conflicts between agents whose
+// paths and constraints it did not change (search.cpp). With the self-check on, each
+// kept class is classified afresh and compared; the check must not change the search.
+TEST_CASE("properties: classes kept from the parent equal a fresh classification") {
+    rc::prop("kept classes", [] {
+        const test::TinyInstance t = *test::any_tiny_instance();
+        const std::string variant = *rc::gen::elementOf(variants_under_test());
+        Limits limits;
+        limits.node_limit = 300;
+        limits.time_s = 1e6;
+        const auto config = config_from_name(variant);
+        const Result plain = solve(t.instance, *config, limits);
+        limits.check_kept_classes = true;
+        const Result checked = solve(t.instance, *config, limits);
+        RC_CLASSIFY(checked.stats.ct_expanded > 1, "more than one expansion");
+        RC_ASSERT(checked.stats.kept_class_mismatches == 0);
+        RC_ASSERT(checked.status == plain.status);
+        RC_ASSERT(checked.plan == plain.plan);
+        RC_ASSERT(checked.stats.ct_expanded == plain.stats.ct_expanded);
+        RC_ASSERT(checked.stats.ll_expanded == plain.stats.ll_expanded);
+    });
+}
+
 TEST_CASE("properties have teeth: the unsafe reproductions are caught by the optimality property") {
     // The paper's last sentence: head-on vertex conflicts split without the
     // additional nodes. It loses the optimum on a corridor with one pocket (7 -> 9,
