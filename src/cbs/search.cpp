@@ -238,8 +238,16 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
             h = mix(h ^ x);
         return h;
     };
+    // The class decides, except that with `reasoning_first` a cardinal conflict that
+    // symmetry reasoning recognised goes ahead of the head-on classes too.
+    const bool reasoning_first = ctx_.config().reasoning_first;
+    auto rank = [reasoning_first](const Conflict& c) {
+        if (reasoning_first && c.kind != ConflictKind::kStandard && c.cls == ConflictClass::kCardinal)
+            return kNumConflictClasses;
+        return static_cast<int>(c.cls);
+    };
     auto before = [&](const Conflict& x, const Conflict& y) {
-        if (prioritize && x.cls != y.cls) return x.cls > y.cls;
+        if (prioritize && rank(x) != rank(y)) return rank(x) > rank(y);
         if (x.kind != y.kind) return x.kind > y.kind;  // target, corridor, rectangle, standard
         if (x.t != y.t) return x.t < y.t;
         if (seed != 0) {

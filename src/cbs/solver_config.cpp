@@ -23,6 +23,7 @@ std::string SolverConfig::name() const {
     if (!interleaved_open) out += "!one-order";
     if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded) out += "!rect-late";
     if (corridor && !pseudo_corridor) out += "!no-pseudo";
+    if (head_on && (corridor || target) && !reasoning_first) out += "!headon-first";
     if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
     if (heuristic == Heuristic::kWDG && wdg_pair_node_limit != SolverConfig{}.wdg_pair_node_limit)
         out += "!pair-nodes=" + std::to_string(wdg_pair_node_limit);
@@ -72,6 +73,7 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
         if (!config.prioritize_conflicts) return std::nullopt;
     }
     config.bypass = config.prioritize_conflicts;
+    config.reasoning_first = config.head_on && (config.corridor || config.target);
     for (std::string_view tag : tags) {
         if (tag == "no-bp" && config.prioritize_conflicts) {
             config.bypass = false;
@@ -81,6 +83,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
             config.interleaved_open = false;
         } else if (tag == "rect-late" && config.rectangle) {
             config.rectangle_late_entrances = true;
+        } else if (tag == "headon-first" && config.reasoning_first) {
+            config.reasoning_first = false;
         } else if (tag == "no-pseudo" && config.corridor) {
             config.pseudo_corridor = false;
         } else if (tag.starts_with("pair-nodes=") && config.heuristic == Heuristic::kWDG) {

@@ -55,6 +55,13 @@ struct SolverConfig {
     // corridor of no cells on the edge they cross (reasoning/corridor.hpp). On with
     // "+c" as in CBSH2-RTC's default; tag "!no-pseudo" turns it off.
     bool pseudo_corridor = true;
+    // Conflict order with the head-on technique and target or corridor reasoning (which
+    // the paper does not combine): a cardinal conflict that symmetry reasoning
+    // recognised (target, corridor, rectangle) goes first, then the paper's order
+    // (head-on, semi-head-on, other cardinal, ...). Set by the parser for "+h" with "+c"
+    // or "+t"; "!headon-first" keeps the paper's order, head-on first (docs/RESULTS.md).
+    // "+h" and "+hr" always use the paper's order.
+    bool reasoning_first = false;
     HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
     UnsafeSplit unsafe = UnsafeSplit::kNone;
     // Node limit of WDG's two-agent CBS; past it, the sub-search's lower bound is the
@@ -70,7 +77,7 @@ struct SolverConfig {
 };
 
 // Parses a variant name; nullopt with no side effects if it is not one. Accepts the
-// suffix letters in any order and the tags "!no-bp", "!bp", "!one-order", "!rect-late", "!no-pseudo", "!full-id", "!unsafe:lemma4-as-printed",
+// suffix letters in any order and the tags "!no-bp", "!bp", "!one-order", "!rect-late", "!no-pseudo", "!headon-first", "!full-id", "!unsafe:lemma4-as-printed",
 // "!unsafe:no-additional-nodes", "!unsafe:dropped-constraint".
 std::optional<SolverConfig> config_from_name(std::string_view name);
 

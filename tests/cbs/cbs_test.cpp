@@ -169,6 +169,16 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+rct!no-pseudo")->name() == "WDG+rct!no-pseudo");
     CHECK(config_from_name("WDG+rct")->name() == "WDG+rct");
     CHECK_FALSE(config_from_name("WDG+rt!no-pseudo"));
+    // Cardinal reasoning conflicts ahead of the head-on classes: with +h and +c or +t
+    // only; the paper's +h and +hr keep head-on first.
+    CHECK(config_from_name("WDG+hrct")->reasoning_first);
+    CHECK(config_from_name("ICBS+ht")->reasoning_first);
+    CHECK_FALSE(config_from_name("WDG+hr")->reasoning_first);
+    CHECK_FALSE(config_from_name("WDG+rct")->reasoning_first);
+    CHECK_FALSE(config_from_name("WDG+hrct!headon-first")->reasoning_first);
+    CHECK(config_from_name("WDG+hrct!headon-first")->name() == "WDG+hrct!headon-first");
+    CHECK(config_from_name("WDG+hrct")->name() == "WDG+hrct");
+    CHECK_FALSE(config_from_name("WDG+hr!headon-first"));
     // WDG's pair node limit.
     CHECK(config_from_name("WDG+hr!pair-nodes=4")->wdg_pair_node_limit == 4);
     CHECK(config_from_name("WDG+hr!pair-nodes=4")->name() == "WDG+hr!pair-nodes=4");

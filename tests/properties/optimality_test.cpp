@@ -35,6 +35,8 @@ std::vector<std::string> variants_under_test() {
     names.push_back("ICBS!one-order");
     // Corridor reasoning without pseudo-corridors (on by default with "+c").
     names.push_back("WDG+hrct!no-pseudo");
+    // The paper's conflict order (head-on first) with corridor and target reasoning.
+    names.push_back("WDG+hrct!headon-first");
     return names;
 }
 
