@@ -124,8 +124,8 @@ const std::vector<std::string>& variant_names() {
     return names;
 }
 
-// The best measured on the movingai-100 suite (docs/RESULTS.md, 2026-12-15, at
-// 30254d6): WDG+hrct solved 86 of 100, WDG+rct 84, WDG 78, WDG+r 77.
+// The best measured on the movingai-100 suite, with WDG+rct (docs/RESULTS.md,
+// 2026-12-15, at 4b8ce86: 88 of 100 each; WDG 79, WDG+r 78).
 std::string default_variant() { return "WDG+hrct"; }
 
 }  // namespace hocbs

@@ -4,6 +4,7 @@
 // the independent oracle's.
 #include <catch2/catch.hpp>
 
+#include "audit/tiny_generators.hpp"
 #include "cbs/search_context.hpp"
 #include "reasoning/corridor.hpp"
 #include "reasoning/rectangle.hpp"
@@ -448,4 +449,44 @@ TEST_CASE("corridor: two agents meeting head-on in the open (pseudo-corridor)") 
     const Result plain = solve_checked(inst, "ICBS+c!no-pseudo");
     CHECK(plain.soc == opt);
     CHECK(plain.stats.splits.count("pseudo_corridor") == 0);
+}
+
+// With +h and +c or +t, a cardinal conflict that symmetry reasoning recognised is split
+// before the head-on classes; "!headon-first" keeps the paper's order (head-on first).
+// Scans seeded tiny instances for roots that have both kinds and checks the first split.
+TEST_CASE("conflict order: cardinal reasoning conflicts before head-on ones (+hct), or not (!headon-first)") {
+    auto first_split = [](const Instance& inst, const std::string& variant) {
+        Conflict chosen;
+        Limits limits;
+        limits.node_limit = 1;
+        limits.on_split = [&](const CTNode&, const Conflict& c, const Split&) { chosen = c; };
+        solve(inst, *config_from_name(variant), limits);
+        return chosen;
+    };
+    auto head_on_class = [](ConflictClass c) {
+        return c == ConflictClass::kHeadOn || c == ConflictClass::kSemiHeadOn;
+    };
+    int found = 0;
+    for (std::uint64_t seed = 1; seed <= 3000 && found < 5; ++seed) {
+        audit::SeededChoices choices(seed);
+        const std::optional<Instance> inst =
+            seed % 2 ? std::optional<Instance>(audit::tiny_grid(choices)) : audit::corridor_with_pockets(choices);
+        if (!inst || !inst->structural_problem().empty()) continue;
+        const auto root = classified_root(*inst, "WDG+hrct!headon-first");
+        if (!root) continue;
+        bool reasoning = false, head_on = false;
+        for (const Conflict& c : root->node->conflicts) {
+            reasoning = reasoning || (c.kind != ConflictKind::kStandard && c.cls == ConflictClass::kCardinal);
+            head_on = head_on || head_on_class(c.cls);
+        }
+        if (!reasoning || !head_on) continue;
+        ++found;
+        INFO("seed " << seed);
+        const Conflict paper = first_split(*inst, "WDG+hrct!headon-first");
+        CHECK(head_on_class(paper.cls));
+        const Conflict ours = first_split(*inst, "WDG+hrct");
+        CHECK(ours.kind != ConflictKind::kStandard);
+        CHECK(ours.cls == ConflictClass::kCardinal);
+    }
+    CHECK(found > 0);
 }
