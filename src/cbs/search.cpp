@@ -213,7 +213,7 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
     // Agents whose constraints and path are the parent's keep their conflicts' classes.
     std::vector<char> same_inputs;
     if (parent.classified) {
-        same_inputs.assign(k, 1);
+        same_inputs.resize(k);
         for (int a = 0; a < k; ++a) same_inputs[a] = !affected[a];
         for (int a : replanned) same_inputs[a] = 0;
     }

@@ -24,7 +24,8 @@ struct Stats {
     double time_heuristic_s = 0;
     double time_head_on_s = 0;     // head-on identification (condition 3 replans)
     double time_reasoning_s = 0;   // rectangle, corridor and target detection
-    // Conflicts classified, and conflicts split on, by class.
+    // Conflicts classified, and conflicts split on, by class. A class a child keeps
+    // from its parent (search.cpp) is not counted again; nor is a reasoning kind below.
     std::array<long long, kNumConflictClasses> classified{};
     std::array<long long, kNumConflictClasses> split_on{};
     // Conflicts the symmetry reasoning recognised, by kind (index: ConflictKind;
