@@ -127,6 +127,21 @@ std::optional<Corridor> target_corridor(SearchContext& ctx, CTNode& node, const 
     return r;
 }
 
+// The ranges of the corridor split for r (a1 crossing r.e0 -> r.e1, a2 back, r.length
+// moves), whose last moves into e1 and e0 come from before_e1 and before_e0: from
+// earliest arrivals under the agents' constraints at this node (lower bounds for every
+// path in the node's subtree), with and without that last move. False when the split
+// would not exclude both current paths (only then does it make progress).
+bool set_ranges(SearchContext& ctx, CTNode& node, Corridor& r, Cell before_e1, Cell before_e0) {
+    const long long d1 = ctx.earliest_arrival(node, r.a1, r.e1);
+    const long long d2 = ctx.earliest_arrival(node, r.a2, r.e0);
+    const long long b1 = ctx.earliest_arrival(node, r.a1, r.e1, before_e1);
+    const long long b2 = ctx.earliest_arrival(node, r.a2, r.e0, before_e0);
+    r.range1_end = static_cast<int>(std::min(b1 - 1, d2 + r.length));
+    r.range2_end = static_cast<int>(std::min(b2 - 1, d1 + r.length));
+    return first_visit(node.path(r.a1), r.e1) <= r.range1_end && first_visit(node.path(r.a2), r.e0) <= r.range2_end;
+}
+
 // The pseudo-corridor of corridor.hpp (the corridor lemma with no chain cells, on
 // the edge e_0 - e_1 the two agents cross in opposite directions), if both MDDs are
 // single cells around the crossing and the split excludes both current paths.
@@ -163,13 +178,7 @@ std::optional<Corridor> pseudo_corridor(SearchContext& ctx, CTNode& node, const 
     r.e1 = e1;
     r.length = 1;
     r.pseudo = true;
-    const int d1 = ctx.earliest_arrival(node, c.a1, e1);
-    const int d2 = ctx.earliest_arrival(node, c.a2, e0);
-    const int b1 = ctx.earliest_arrival(node, c.a1, e1, e0);
-    const int b2 = ctx.earliest_arrival(node, c.a2, e0, e1);
-    r.range1_end = std::min<long long>(static_cast<long long>(b1) - 1, static_cast<long long>(d2) + 1);
-    r.range2_end = std::min<long long>(static_cast<long long>(b2) - 1, static_cast<long long>(d1) + 1);
-    if (first_visit(p1, e1) > r.range1_end || first_visit(p2, e0) > r.range2_end) return std::nullopt;
+    if (!set_ranges(ctx, node, r, e0, e1)) return std::nullopt;
     return r;
 }
 
@@ -223,18 +232,7 @@ std::optional<Corridor> chain_corridor(SearchContext& ctx, CTNode& node, const C
     // The chain cell next to each end.
     const Cell x_next_e1 = out1 == chain->end_b ? chain->cells.back() : chain->cells.front();
     const Cell x_next_e0 = in1 == chain->end_b ? chain->cells.back() : chain->cells.front();
-    // Lower bounds on the first arrivals (plain distances from the starts) and on an
-    // arrival not through the chain.
-    // Earliest arrivals under the agents' constraints at this node (lower bounds for
-    // every path in the node's subtree).
-    const int d1 = ctx.earliest_arrival(node, c.a1, r.e1);
-    const int d2 = ctx.earliest_arrival(node, c.a2, r.e0);
-    const int b1 = ctx.earliest_arrival(node, c.a1, r.e1, x_next_e1);
-    const int b2 = ctx.earliest_arrival(node, c.a2, r.e0, x_next_e0);
-    r.range1_end = std::min<long long>(static_cast<long long>(b1) - 1, static_cast<long long>(d2) + r.length);
-    r.range2_end = std::min<long long>(static_cast<long long>(b2) - 1, static_cast<long long>(d1) + r.length);
-    // Only a split that excludes both current paths makes progress.
-    if (first_visit(p1, r.e1) > r.range1_end || first_visit(p2, r.e0) > r.range2_end) return std::nullopt;
+    if (!set_ranges(ctx, node, r, x_next_e1, x_next_e0)) return std::nullopt;
     return r;
 }
 
