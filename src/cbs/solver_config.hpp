@@ -50,6 +50,9 @@ struct SolverConfig {
     // entrances on schedule split in two without it). Off by default: on movingai-100
     // the extra children cost more nodes than the rectangles save (docs/RESULTS.md).
     bool rectangle_late_entrances = false;
+    // Only cardinal rectangles (both exits beyond the box, tag "!rect-cardinal"); by
+    // default semi- and non-cardinal rectangles are used too, as in CBSH.
+    bool rectangle_cardinal_only = false;
     // Corridor reasoning also on pseudo-corridors (CBSH2-RTC's name): a swap-like
     // meeting of two agents whose MDDs are single cells around the conflict, split as a
     // corridor of no cells on the edge they cross (reasoning/corridor.hpp). On with
@@ -81,7 +84,7 @@ struct SolverConfig {
 };
 
 // Parses a variant name; nullopt with no side effects if it is not one. Accepts the
-// suffix letters in any order and the tags "!no-bp", "!bp", "!one-order", "!rect-late", "!no-pseudo", "!no-feasibility", "!headon-first", "!full-id", "!unsafe:lemma4-as-printed",
+// suffix letters in any order and the tags "!no-bp", "!bp", "!one-order", "!rect-late", "!rect-cardinal", "!no-pseudo", "!no-feasibility", "!headon-first", "!full-id", "!unsafe:lemma4-as-printed",
 // "!unsafe:no-additional-nodes", "!unsafe:dropped-constraint".
 std::optional<SolverConfig> config_from_name(std::string_view name);
 

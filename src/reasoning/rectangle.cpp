@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdlib>
+#include <tuple>
 
 namespace hocbs {
 
@@ -47,6 +48,20 @@ std::vector<Candidate> exits(const Grid& grid, const Path& path, const Mdd& mdd,
 
 int sign(int x) { return (x > 0) - (x < 0); }
 
+// Does the barrier forbid a cell of the agent's path?
+bool cuts_path(const Grid& grid, const Path& path, const Constraint& barrier, Cell goal) {
+    ConstraintTable table(grid, goal);
+    table.add(barrier);
+    return !path_satisfies(path, table);
+}
+
+// Does the barrier forbid a cell of every path of the MDD (so it raises the cost)?
+int cuts_mdd(const Grid& grid, const Mdd& mdd, const Constraint& barrier, Cell goal) {
+    ConstraintTable table(grid, goal);
+    table.add(barrier);
+    return mdd.every_path_hits([&](Cell v, int t) { return !table.vertex_allowed(v, t); }) ? 1 : 0;
+}
+
 // The rectangle of entrance/exit pairs (s1, g1) for a1 and (s2, g2) for a2, if they
 // form one.
 // An entrance/exit pair of one agent whose segment is Manhattan-optimal, with the
@@ -78,7 +93,7 @@ struct Frame {
 };
 
 std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, const Segment& seg1,
-                                        const Segment& seg2, Frame& frame) {
+                                        const Segment& seg2, bool cardinal_only, Frame& frame) {
     const Candidate s1 = seg1.s, g1 = seg1.g, s2 = seg2.s, g2 = seg2.g;
     const Point ps1 = seg1.ps, pg1 = seg1.pg, ps2 = seg2.ps, pg2 = seg2.pg;
     // A quadrant direction (sx, sy) both segments are monotone in.
@@ -94,8 +109,16 @@ std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, const 
     const int c = s1.t - S1.x - S1.y;
     if (s2.t - S2.x - S2.y != c) return std::nullopt;
     // Roles: h crosses the box's columns (left border to right), w its rows.
-    auto crosses = [](Point Sh, Point Gh, Point Sw, Point Gw) {
-        return Sh.x <= Sw.x && Sh.y >= Sw.y && Gh.x >= Gw.x && Gh.y <= Gw.y;
+    // h enters R through its left border (at or left of w's entrance column, at or
+    // above w's entrance row), w through its bottom border. With `cardinal_only`, the
+    // exits must cross too (h's exit right of and below w's), so that R ends at both
+    // exits and both barriers cut every path of their segments: the classic cardinal
+    // rectangle. Otherwise R ends at the nearer exit in each coordinate, and the
+    // barriers cut the current paths (checked by the caller) but maybe not every
+    // path: a semi- or non-cardinal rectangle (AAAI 2019), split the same way.
+    auto crosses = [cardinal_only](Point Sh, Point Gh, Point Sw, Point Gw) {
+        if (!(Sh.x <= Sw.x && Sh.y >= Sw.y)) return false;
+        return !cardinal_only || (Gh.x >= Gw.x && Gh.y <= Gw.y);
     };
     bool a1_horizontal;
     if (crosses(S1, G1, S2, G2)) {
@@ -108,7 +131,8 @@ std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, const 
     const Point Sh = a1_horizontal ? S1 : S2, Gh = a1_horizontal ? G1 : G2;
     const Point Sw = a1_horizontal ? S2 : S1, Gw = a1_horizontal ? G2 : G1;
     const Point Rs{Sw.x, Sh.y};  // the box R = [Rs, Rg] (normalised)
-    const Point Rg{Gw.x, Gh.y};
+    const Point Rg{std::min(Gw.x, Gh.x), std::min(Gh.y, Gw.y)};
+    if (Rg.x < Rs.x || Rg.y < Rs.y) return std::nullopt;
     auto cell = [&](Point q) { return grid.cell(sx * q.x, sy * q.y); };
     const int t_corner = c + Rg.x + Rg.y;
     // h's barrier: the column x' = Rg.x, rows Rs.y .. Rg.y; w's: the row y' = Rg.y.
@@ -172,16 +196,28 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
     if (segs1.empty()) return std::nullopt;
     const std::vector<Segment> segs2 = segments(grid, S2, exits(grid, p2, m2, c.u, c.t));
     // Every box the segments form, largest first.
+    const bool cardinal_only = ctx.config().rectangle_cardinal_only;
     std::vector<std::pair<Rectangle, Frame>> boxes;
     for (const Segment& seg1 : segs1)
         for (const Segment& seg2 : segs2) {
             Frame frame;
-            std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, seg1, seg2, frame);
+            std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, seg1, seg2, cardinal_only, frame);
             // A one-cell box is just the vertex conflict itself.
-            if (r && r->area > 1) boxes.emplace_back(*r, frame);
+            if (!r || r->area <= 1) continue;
+            // Both barriers must cut the current paths (so each child excludes them),
+            // and the class counts the agents whose every MDD path they cut.
+            if (!cuts_path(grid, p1, r->barrier1, ctx.instance().goals[c.a1]) ||
+                !cuts_path(grid, p2, r->barrier2, ctx.instance().goals[c.a2]))
+                continue;
+            const int cut = cuts_mdd(grid, m1, r->barrier1, ctx.instance().goals[c.a1]) +
+                            cuts_mdd(grid, m2, r->barrier2, ctx.instance().goals[c.a2]);
+            r->cls = cut == 2 ? ConflictClass::kCardinal : cut == 1 ? ConflictClass::kSemiCardinal : ConflictClass::kNonCardinal;
+            boxes.emplace_back(*r, frame);
         }
-    std::stable_sort(boxes.begin(), boxes.end(),
-                     [](const auto& x, const auto& y) { return x.first.area > y.first.area; });
+    // The best first: the highest class, then the largest area.
+    std::stable_sort(boxes.begin(), boxes.end(), [](const auto& x, const auto& y) {
+        return std::tuple(x.first.cls, x.first.area) > std::tuple(y.first.cls, y.first.area);
+    });
     // An agent whose segment starts at its start is on schedule (its distances are at
     // least the Manhattan ones); a later entrance is checked, and guarded if it fails
     // (with "!rect-late"; without it such a box is not used).
@@ -192,9 +228,11 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
         const bool h1 = frame.a1_horizontal;
         r.guard1 = r.ts1 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a1), frame, h1);
         r.guard2 = r.ts2 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a2), frame, !h1);
-        if ((r.guard1 || r.guard2) && !late) continue;
+        // A guarded split is used for cardinal boxes only (then all its children raise
+        // a cost: the entrances are MDD singletons).
+        if ((r.guard1 || r.guard2) && (!late || r.cls != ConflictClass::kCardinal)) continue;
         if (!best || r.num_children() < best->num_children()) best = r;
-        if (best->num_children() == 2) break;
+        if (best->num_children() == 2) break;  // boxes are sorted: the best with two children
     }
     return best;
 }
@@ -207,9 +245,11 @@ bool classify_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
     // A cardinal vertex conflict already splits into two children that both raise a
     // cost; a rectangle is only better when it splits in two as well. (The unsafe
     // reproduction always splits in two.)
-    if (c.cls == ConflictClass::kCardinal && r->num_children() > 2) return false;
+    // Nor is a rectangle of a lower class than the conflict.
+    if (c.cls == ConflictClass::kCardinal && (r->num_children() > 2 || r->cls != ConflictClass::kCardinal))
+        return false;
     c.kind = ConflictKind::kRectangle;
-    c.cls = ConflictClass::kCardinal;
+    c.cls = r->cls;
     return true;
 }
 

@@ -36,9 +36,18 @@
 //     {B_1, a_1 at s_1 at t(s_1)} | {B_2, a_2 at s_2 at t(s_2)}
 //   | {a_1 not at s_1 at t(s_1)}  | {a_2 not at s_2 at t(s_2)}
 // (a guard child only for an agent that needs it): if both pass their entrances in
-// time, they are in step from there and the crossing argument applies. Every child
-// raises an agent's cost (s_i and g_i are MDD singletons, so every MDD path passes
-// s_i and hits B_i), so the rectangle is cardinal.
+// time, they are in step from there and the crossing argument applies.
+// The box ends at the nearer exit in each coordinate (R's far corner is
+// (min(g_1.x', g_2.x'), min(g_1.y', g_2.y'))); the argument above never uses the exits,
+// only that the current paths hit both barriers (checked, so that each child excludes
+// them). When the exits cross (h's exit right of and below w's), every MDD path of
+// each segment hits its barrier and both children raise a cost: a cardinal rectangle.
+// Otherwise an agent may pass its barrier beyond the box: the rectangle is semi- or
+// non-cardinal (AAAI 2019's classes, found here by checking each barrier against the
+// agent's MDD) and is split the same way; it still removes the whole box of
+// symmetric collisions at once. The tag "!rect-cardinal" keeps cardinal rectangles
+// only. A guarded split (below) is used for cardinal boxes only, so that all its
+// children raise a cost.
 // By default (`+r`) only boxes whose agents are both on schedule are used, so every
 // rectangle splits in two; the guarded split is the tag "!rect-late"
 // (`WDG+r!rect-late`): on movingai-100 its extra children cost more CT nodes than its
@@ -64,6 +73,9 @@ struct Rectangle {
     Constraint barrier1;  // on a1
     Constraint barrier2;  // on a2
     int area = 0;         // cells of the overlap box R
+    // Cardinal when both barriers cut every MDD path of their agents (both children
+    // raise a cost), semi-cardinal when one does, non-cardinal when neither does.
+    ConflictClass cls = ConflictClass::kCardinal;
     bool guard1 = false;  // a1's entrance is guarded (it enters late and is not on schedule)
     bool guard2 = false;
     // The frame (for certificates, docs/certificates.md): the quadrant signs, the

@@ -169,6 +169,10 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+r!rect-late")->name() == "WDG+r!rect-late");
     CHECK_FALSE(config_from_name("WDG+r")->rectangle_late_entrances);
     CHECK_FALSE(config_from_name("WDG!rect-late"));
+    CHECK(config_from_name("WDG+r!rect-cardinal")->rectangle_cardinal_only);
+    CHECK(config_from_name("WDG+r!rect-cardinal")->name() == "WDG+r!rect-cardinal");
+    CHECK_FALSE(config_from_name("WDG+r")->rectangle_cardinal_only);
+    CHECK_FALSE(config_from_name("WDG!rect-cardinal"));
     // Pseudo-corridors: on with corridor reasoning, a tag turns them off.
     CHECK(config_from_name("WDG+rct")->pseudo_corridor);
     CHECK_FALSE(config_from_name("WDG+rct!no-pseudo")->pseudo_corridor);

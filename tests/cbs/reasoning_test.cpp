@@ -123,6 +123,61 @@ TEST_CASE("rectangle: two agents crossing an open room in step") {
     CHECK(found);
 }
 
+TEST_CASE("rectangle: exits that do not cross give a semi-cardinal rectangle (not with !rect-cardinal)") {
+    // a1 (0,3) -> (5,5) crosses the box's columns and ends on its barrier; a2 (3,0) ->
+    // (7,7) crosses its rows but may pass right of the box (x = 6, 7), so only a1's
+    // barrier raises a cost: a semi-cardinal rectangle, split in two all the same.
+    // The low level would plan them apart; the node is given paths that meet at (3,3)
+    // at t = 3 (a1 right along y = 3, then up; a2 up along x = 3, then right).
+    const Instance inst = test::make_instance(std::vector<std::string>(8, "........"),
+                                              {{{0, 3}, {5, 5}}, {{3, 0}, {7, 7}}});
+    auto with_paths = [&](const std::string& variant) {
+        auto r = classified_root(inst, variant);
+        const Grid& g = inst.grid;
+        r->node->paths[0] = std::make_shared<const Path>(
+            Path{g.cell(0, 3), g.cell(1, 3), g.cell(2, 3), g.cell(3, 3), g.cell(4, 3), g.cell(5, 3), g.cell(5, 4), g.cell(5, 5)});
+        r->node->paths[1] = std::make_shared<const Path>(
+            Path{g.cell(3, 0), g.cell(3, 1), g.cell(3, 2), g.cell(3, 3), g.cell(3, 4), g.cell(3, 5), g.cell(3, 6),
+                 g.cell(3, 7), g.cell(4, 7), g.cell(5, 7), g.cell(6, 7), g.cell(7, 7)});
+        r->node->conflicts.clear();
+        r->node->classified = false;
+        r->ctx->update_conflicts(*r->node, {}, {0, 1});
+        r->ctx->classify(*r->node);
+        return r;
+    };
+    const auto r = with_paths("ICBS+r");
+    REQUIRE(!r->node->conflicts.empty());
+    const Conflict* rc = nullptr;
+    for (const Conflict& c : r->node->conflicts)
+        if (c.kind == ConflictKind::kRectangle) rc = &c;
+    REQUIRE(rc);
+    CHECK(rc->cls == ConflictClass::kSemiCardinal);
+    const std::optional<Rectangle> rect = find_rectangle(*r->ctx, *r->node, *rc);
+    REQUIRE(rect);
+    CHECK(rect->num_children() == 2);
+    CHECK(rect->cls == ConflictClass::kSemiCardinal);
+    const Split split = split_rectangle(*rect);
+    REQUIRE(split.children.size() == 2);
+    // Both children forbid their agent's current path; a1's raises its cost, a2's not.
+    for (int child = 0; child < 2; ++child) {
+        const int agent = split.children[child].front().agent;
+        const std::optional<Path> p = r->ctx->plan(*r->node, agent, split.children[child]);
+        REQUIRE(p);
+        CHECK(*p != r->node->path(agent));
+        CHECK(path_cost(*p, inst.goals[agent]) ==
+              path_cost(r->node->path(agent), inst.goals[agent]) + (agent == 0 ? 1 : 0));
+    }
+    const auto cardinal_only = with_paths("ICBS+r!rect-cardinal");
+    REQUIRE(!cardinal_only->node->conflicts.empty());
+    for (const Conflict& c : cardinal_only->node->conflicts) CHECK(c.kind != ConflictKind::kRectangle);
+    for (const char* v : {"ICBS+r", "ICBS+r!rect-cardinal", "WDG+hrct", "WDG+r!rect-late"}) {
+        INFO(v);
+        const Result res = solve_checked(inst, v);
+        REQUIRE(res.status == SolveStatus::kOptimal);
+        CHECK(res.soc == oracle_soc(inst));
+    }
+}
+
 TEST_CASE("rectangle: +r reaches the optimum with far fewer CT nodes in open rooms") {
     const Instance inst = open_room_rectangle();
     const long long opt = oracle_soc(inst);

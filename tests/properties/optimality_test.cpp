@@ -27,6 +27,8 @@ std::vector<std::string> variants_under_test() {
     names.push_back("CBS!bp");
     // Rectangles entering after the start (the entrance-guarded split).
     names.push_back("WDG+hrct!rect-late");
+    // Cardinal rectangles only (semi- and non-cardinal ones are used by default).
+    names.push_back("WDG+hrct!rect-cardinal");
     // WDG whose pair sub-searches stop after one node: edge weights from cut-short
     // searches, inherited down the tree.
     names.push_back("WDG+hrct!pair-nodes=1");
