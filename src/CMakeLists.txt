@@ -36,6 +36,8 @@ add_library(hocbs_lib STATIC
   bench/suite.cpp
   bench/results.cpp
   bench/runner.cpp
+  bench/external.cpp
+  bench/side_by_side.cpp
   bench/distribute.cpp
   bench/report.cpp
   audit/validation.cpp

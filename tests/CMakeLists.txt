@@ -91,7 +91,8 @@ hocbs_add_test_suite(property_tests properties/split_lemmas_test.cpp properties/
   properties/reasoning_splits_test.cpp properties/regression_test.cpp properties/certificate_test.cpp)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 hocbs_add_test_suite(gen_tests gen/generators_test.cpp)
-hocbs_add_test_suite(bench_tests bench/suite_test.cpp bench/results_test.cpp)
+hocbs_add_test_suite(bench_tests bench/suite_test.cpp bench/results_test.cpp bench/side_by_side_test.cpp)
+target_include_directories(bench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # hocbs bench end to end: the smoke suite, report, resume, the GNU parallel path.
 add_subdirectory(bench)
 # hocbs audit solver|crosscheck|claim: the C++ API and the command line.

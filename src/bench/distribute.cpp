@@ -46,6 +46,7 @@ std::string job_command(const Job& job, const std::string& hocbs, const std::str
     arg("--memory-limit", std::to_string(job.memory_limit_mb));
     arg("--seed", std::to_string(job.seed));
     if (!job.certificate.empty()) arg("--certificate", job.certificate);
+    if (!job.external_bin.empty()) arg("--cbsh2rtc", job.external_bin);
     arg("-o", parts_dir + "/" + name);
     return cmd;
 }

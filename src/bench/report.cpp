@@ -1,6 +1,9 @@
 // Report: success/runtime tables and plots per map, Table 1 style comparisons.
 #include "bench/report.hpp"
 
+#include "bench/external.hpp"
+#include "bench/side_by_side.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -146,6 +149,24 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
         for (const std::string& v : ordered_solvers(present))
             md << "| " << v << " | " << overall[v].first << " | " << overall[v].second << " |\n";
         md << "\n";
+    }
+
+    // Every variant side by side with another solver's runs in the same results.
+    {
+        std::set<std::string> present;
+        for (const RunRecord& r : records) present.insert(r.solver);
+        if (present.count(cbsh2rtc_solver_name())) {
+            for (const std::string& v : ordered_solvers(present)) {
+                if (v == cbsh2rtc_solver_name()) continue;
+                md << side_by_side_markdown(compare_solvers(records, cbsh2rtc_solver_name(), v));
+                const std::string name = stem(v) + "-vs-" + stem(cbsh2rtc_solver_name()) + ".csv";
+                refuse_to_overwrite_inputs({(options.out_dir / name).string()}, {options.source});
+                write_text(options.out_dir / name, side_by_side_csv(records, cbsh2rtc_solver_name(), v));
+                outcome.files.push_back(name);
+                md << "Per instance: [`" << name << "`](" << name << ") (a = " << cbsh2rtc_solver_name() << ", b = " << v
+                   << ").\n\n";
+            }
+        }
     }
 
     std::ostringstream gp;

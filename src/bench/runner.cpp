@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "audit/validation.hpp"
+#include "bench/external.hpp"
 #include "cbs/proof_log.hpp"
 #include "cbs/search.hpp"
 #include "core/child_processes.hpp"
@@ -83,6 +84,7 @@ std::string host_name() {
 }
 
 RunRecord run_job(const Job& job, bool exiting) {
+    if (!job.external_bin.empty()) return run_external(job);
     RunRecord r = base_record(job);
     try {
         const std::optional<SolverConfig> config = config_from_name(job.solver);

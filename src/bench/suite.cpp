@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "bench/external.hpp"
 #include "cbs/solver_config.hpp"
 #include "gen/generators.hpp"
 #include "io/input_error.hpp"
@@ -378,10 +379,19 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
     const fs::path suite_dir = fs::path(file).parent_path();
     const double time_limit = opts.time_limit_override > 0 ? opts.time_limit_override : suite.time_limit_s;
     std::vector<Job> jobs;
+    std::size_t instances = 0;
     auto add_jobs = [&](const std::string& map_name, const std::string& scen_shown,
                         const std::string& instance, const fs::path& map_path,
                         const fs::path& scen_path, int k) {
-        for (const std::string& v : variants) {
+        // With another solver, it goes first on every other instance (side by side,
+        // alternating, so that neither always runs on a warmer or busier machine).
+        std::vector<std::string> order = variants;
+        if (!opts.cbsh2rtc.empty()) {
+            if (instances % 2 == 0) order.push_back(cbsh2rtc_solver_name());
+            else order.insert(order.begin(), cbsh2rtc_solver_name());
+        }
+        ++instances;
+        for (const std::string& v : order) {
             Job job;
             job.suite = suite.name;
             job.map_name = map_name;
@@ -394,6 +404,7 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
             job.time_limit_s = time_limit;
             job.memory_limit_mb = suite.memory_limit_mb;
             job.seed = suite.seed;
+            if (v == cbsh2rtc_solver_name() && !opts.cbsh2rtc.empty()) job.external_bin = opts.cbsh2rtc;
             jobs.push_back(std::move(job));
         }
     };

@@ -67,6 +67,9 @@ struct Job {
     // Where to write the run's certificate (docs/certificates.md); "" for none. Not
     // part of the run's identity.
     std::string certificate;
+    // Another solver's program for this run (the solver is then cbsh2rtc_solver_name(),
+    // bench/external.hpp); "" for a hocbs variant.
+    std::string external_bin;
 
     // The identity of a run in a results CSV (for --resume and merge).
     std::string key() const;
@@ -79,6 +82,9 @@ struct ExpandOptions {
     double time_limit_override = 0;         // > 0: replaces the suite's time limit
     std::vector<std::string> variants_override;  // non-empty: replaces the suite's variants
     int max_instances = 0;  // > 0: at most this many files per pattern and k, and seeds per entry
+    // A CBSH2-RTC binary: every instance also gets a CBSH2-RTC run, before the hocbs
+    // variants on every other instance and after them on the rest (bench/external.hpp).
+    std::string cbsh2rtc;
 };
 
 // The clone holding `path` (a suite file, or the current folder): the nearest ancestor

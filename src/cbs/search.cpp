@@ -138,7 +138,7 @@ private:
     // With proof logging: records the tree explored in the log (docs/certificates.md).
     void log_tree();
     const Conflict& choose_conflict(CTNode& node);
-    bool adopt_bypass(CTNode& node, const std::vector<CTNode*>& children);
+    bool adopt_bypass(CTNode& node, const CTNode& child);
     void finish(SolveStatus status) { result_.status = status; }
     void raise_lower_bound(long long bound) {
         result_.lower_bound = std::max(result_.lower_bound, bound);
@@ -288,28 +288,24 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
 // child's constraints, a superset of the node's, at the node's cost, so they are an
 // optimal plan for the node too; the node takes them (its MDDs stay valid: every
 // agent's constraints and cost are unchanged, and so is its h, a bound on the node's
-// constraints) and goes back to the open list; the children are dropped.
-bool HighLevel::adopt_bypass(CTNode& node, const std::vector<CTNode*>& children) {
-    for (CTNode* child : children) {
-        if (child->g != node.g || child->conflicts.size() >= node.conflicts.size()) continue;
-        node.paths = child->paths;
-        node.conflicts = child->conflicts;
-        // Classes kept in the child hold for the node too (agents whose constraints
-        // the child did not change, with the node's paths); the rest are classified
-        // again under the node's constraints.
-        std::vector<char> touched(ctx_.num_agents(), 0);
-        for (const Constraint& c : child->constraints) {
-            if (c.kind == ConstraintKind::kLengthMax) std::fill(touched.begin(), touched.end(), 1);
-            else touched[c.agent] = 1;
-        }
-        for (Conflict& c : node.conflicts)
-            if (touched[c.a1] || touched[c.a2]) forget_class(c);
-        node.classified = false;
-        ++ctx_.stats().bypasses;
-        for (CTNode* c : children) c->release();
-        return true;
+// constraints) and is split again; the children are dropped.
+bool HighLevel::adopt_bypass(CTNode& node, const CTNode& child) {
+    if (child.g != node.g || child.conflicts.size() >= node.conflicts.size()) return false;
+    node.paths = child.paths;
+    node.conflicts = child.conflicts;
+    // Classes kept in the child hold for the node too (agents whose constraints
+    // the child did not change, with the node's paths); the rest are classified
+    // again under the node's constraints.
+    std::vector<char> touched(ctx_.num_agents(), 0);
+    for (const Constraint& c : child.constraints) {
+        if (c.kind == ConstraintKind::kLengthMax) std::fill(touched.begin(), touched.end(), 1);
+        else touched[c.agent] = 1;
     }
-    return false;
+    for (Conflict& c : node.conflicts)
+        if (touched[c.a1] || touched[c.a2]) forget_class(c);
+    node.classified = false;
+    ++ctx_.stats().bypasses;
+    return true;
 }
 
 void HighLevel::run(const std::vector<Constraint>& root_constraints) {
@@ -359,37 +355,61 @@ void HighLevel::search(const std::vector<Constraint>& root_constraints) {
             return finish(SolveStatus::kOptimal);
         }
         ++stats.ct_expanded;
-        const Conflict conflict = choose_conflict(*node);
-        const Split split = make_split(ctx_, *node, conflict);
-        if (limits.on_split) limits.on_split(*node, conflict, split);
-        ++stats.split_on[static_cast<int>(conflict.cls)];
-        ++stats.splits[split.rule->name];
-        std::vector<CTNode*> children;
-        std::vector<int> proof_children;  // with proof logging: CT ids, or -1 - pruned index
-        const bool logging = ctx_.limits().proof != nullptr;
-        for (const std::vector<Constraint>& constraints : split.children) {
-            int pruned = -1;
-            if (CTNode* child = make_child(*node, constraints, split.rule->name, logging ? &pruned : nullptr)) {
-                children.push_back(child);
-                if (logging) proof_children.push_back(child->id);
-            } else if (logging) {
-                proof_children.push_back(-1 - pruned);
+        // Split the node; a bypass (a child as cheap with fewer conflicts) hands its paths
+        // to the node, which is split again at once, as one expansion (as in CBSH2-RTC),
+        // until no child bypasses or no conflict is left.
+        bool solved = false;
+        while (true) {
+            const Conflict conflict = choose_conflict(*node);
+            const Split split = make_split(ctx_, *node, conflict);
+            if (limits.on_split) limits.on_split(*node, conflict, split);
+            ++stats.split_on[static_cast<int>(conflict.cls)];
+            ++stats.splits[split.rule->name];
+            std::vector<CTNode*> children;
+            std::vector<int> proof_children;  // with proof logging: CT ids, or -1 - pruned index
+            const bool logging = ctx_.limits().proof != nullptr;
+            bool bypassed = false;
+            for (const std::vector<Constraint>& constraints : split.children) {
+                int pruned = -1;
+                if (CTNode* child = make_child(*node, constraints, split.rule->name, logging ? &pruned : nullptr)) {
+                    children.push_back(child);
+                    if (logging) proof_children.push_back(child->id);
+                    if (ctx_.config().bypass && adopt_bypass(*node, *child)) {
+                        for (CTNode* c : children) c->release();
+                        bypassed = true;
+                        break;
+                    }
+                } else if (logging) {
+                    proof_children.push_back(-1 - pruned);
+                }
+                ctx_.budget().check();
             }
-            ctx_.budget().check();
+            if (bypassed) {
+                if (node->conflicts.empty()) {
+                    solved = true;
+                    break;
+                }
+                ctx_.budget().check();
+                continue;
+            }
+            if (logging) {
+                if (!node->proof) node->proof = std::make_shared<NodeProof>();
+                node->proof->split = true;
+                node->proof->rule = split.rule;
+                node->proof->witness = split.witness;
+                node->proof->children = std::move(proof_children);
+            }
+            for (CTNode* child : children) open.push(child);
+            node->release();
+            break;
         }
-        if (ctx_.config().bypass && adopt_bypass(*node, children)) {
-            open.push(node);
-            continue;
+        if (solved) {
+            for (const auto& p : node->paths) result_.plan.push_back(*p);
+            result_.soc = node->g;
+            result_.makespan = makespan(result_.plan, ctx_.instance().goals);
+            result_.lower_bound = node->g;
+            return finish(SolveStatus::kOptimal);
         }
-        if (logging) {
-            if (!node->proof) node->proof = std::make_shared<NodeProof>();
-            node->proof->split = true;
-            node->proof->rule = split.rule;
-            node->proof->witness = split.witness;
-            node->proof->children = std::move(proof_children);
-        }
-        for (CTNode* child : children) open.push(child);
-        node->release();
     }
     result_.reason = "the constraint tree was exhausted";
     finish(SolveStatus::kInfeasible);

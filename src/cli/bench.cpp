@@ -10,6 +10,7 @@
 #include <memory>
 #include <set>
 
+#include "bench/external.hpp"
 #include "bench/distribute.hpp"
 #include "bench/report.hpp"
 #include "bench/results.hpp"
@@ -59,7 +60,16 @@ struct BenchOptions {
     std::vector<std::string> compare;
     bool no_plots = false;
     std::string gnuplot = "gnuplot";
+    std::string cbsh2rtc;  // a CBSH2-RTC binary to run beside the variants
 };
+
+// A program the benchmark is to run: it must be an executable file.
+void require_program(const std::string& option, const std::string& path) {
+    if (path.empty()) return;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec) || ::access(path.c_str(), X_OK) != 0)
+        throw InputError(path, 0, option + ": not an executable file (build CBSH2-RTC first: docs/benchmarks.md)");
+}
 
 std::string self_path() {
     std::error_code ec;
@@ -89,6 +99,8 @@ std::vector<Job> load_jobs(const BenchOptions& o, std::size_t* skipped) {
     ex.time_limit_override = o.time_limit;
     ex.variants_override = o.variants;
     ex.max_instances = o.max_instances;
+    require_program("--cbsh2rtc", o.cbsh2rtc);
+    ex.cbsh2rtc = o.cbsh2rtc.empty() ? "" : fs::absolute(o.cbsh2rtc).lexically_normal().string();
     std::vector<std::string> warnings;
     std::vector<Job> jobs = expand_suite(suite, ex, &warnings);
     for (const std::string& w : warnings) std::cerr << "hocbs: " << o.suite << ": " << w << '\n';
@@ -222,6 +234,9 @@ int run_one(const BenchOptions& o) {
     if (job.scen.empty()) job.scen = job.scen_path;
     if (job.instance.empty()) job.instance = fs::path(job.scen_path).stem().string();
     if (job.suite.empty()) job.suite = "adhoc";
+    require_program("--cbsh2rtc", job.external_bin);
+    if (!job.external_bin.empty() && job.solver != cbsh2rtc_solver_name())
+        throw InputError("--solver", 0, "with --cbsh2rtc the solver is " + cbsh2rtc_solver_name() + ", not '" + job.solver + "'");
     const RunRecord r = run_job(job, true);
     const std::string text = csv_header() + "\n" + csv_row(r) + "\n";
     if (o.one_output.empty() || o.one_output == "-") {
@@ -346,6 +361,9 @@ Action add_bench(CLI::App& app) {
     bench->add_flag("--skip-unavailable", o->skip_unavailable,
                     "Skip (with a warning) the suite's variants this build does not have");
     bench->add_flag("--list", o->list, "Print the runs (keys) and exit");
+    bench->add_option("--cbsh2rtc", o->cbsh2rtc,
+                      "A CBSH2-RTC binary (Jiaoyang-Li/CBSH2-RTC, built by you): run it beside the variants on every "
+                      "instance, alternating which goes first (scripts/bench-vs-cbsh2rtc)");
 
     CLI::App* one = bench->add_subcommand("run-one", "Run one job (a line of a --jobs-file list)");
     one->add_option("--map", o->one.map_path, "MovingAI .map file")->required();
@@ -362,6 +380,7 @@ Action add_bench(CLI::App& app) {
     one->add_option("--instance", o->one.instance, "Instance id (default: the scenario's stem)");
     one->add_option("-o,--output", o->one_output, "Write header + row to this CSV (default: stdout)");
     one->add_option("--certificate", o->one.certificate, "Write the run's certificate to this file");
+    one->add_option("--cbsh2rtc", o->one.external_bin, "Run this CBSH2-RTC binary (--solver CBSH2-RTC)");
 
     CLI::App* mg = bench->add_subcommand("merge", "Merge results CSVs and folders of parts into one CSV");
     mg->add_option("inputs", o->merge_inputs, "CSV files or folders of *.csv")->required();

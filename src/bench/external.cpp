@@ -1,0 +1,246 @@
+// CBSH2-RTC runs in benchmarks: the command, the process (fork + exec, a deadline,
+// wait4 for the peak memory), and reading its CSV and plan into a result row.
+#include "bench/external.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <mapfv/check.hpp>
+#include <mapfv/input_error.hpp>
+#include <mapfv/plan.hpp>
+
+#include "audit/validation.hpp"
+#include "bench/runner.hpp"
+#include "core/child_processes.hpp"
+#include "io/input_error.hpp"
+#include "io/movingai.hpp"
+
+namespace hocbs::bench {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> split_commas(const std::string& line) {
+    std::vector<std::string> out;
+    std::string field;
+    std::istringstream in(line);
+    while (std::getline(in, field, ',')) out.push_back(field);
+    if (!line.empty() && line.back() == ',') out.emplace_back();
+    return out;
+}
+
+std::string trim(std::string s) {
+    while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.pop_back();
+    std::size_t i = 0;
+    while (i < s.size() && s[i] == ' ') ++i;
+    return s.substr(i);
+}
+
+std::string read_all(const fs::path& file, std::size_t limit) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return "";
+    std::string out(limit, '\0');
+    in.read(out.data(), static_cast<std::streamsize>(limit));
+    out.resize(static_cast<std::size_t>(in.gcount()));
+    return out;
+}
+
+// The last `n` non-empty lines of text, joined by " | ".
+std::string last_lines(const std::string& text, int n) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (!trim(line).empty()) lines.push_back(trim(line));
+    std::string out;
+    for (std::size_t i = lines.size() > static_cast<std::size_t>(n) ? lines.size() - n : 0; i < lines.size(); ++i)
+        out += (out.empty() ? "" : " | ") + lines[i];
+    return out.size() > 600 ? out.substr(out.size() - 600) : out;
+}
+
+std::string format_seconds(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", s);
+    return buf;
+}
+
+}  // namespace
+
+const std::string& cbsh2rtc_solver_name() {
+    static const std::string name = "CBSH2-RTC";
+    return name;
+}
+
+std::vector<std::string> cbsh2rtc_argv(const Job& job, const std::string& csv_file, const std::string& paths_file) {
+    return {job.external_bin, "-m", job.map_path, "-a", job.scen_path, "-k", std::to_string(job.k),
+            "-t", format_seconds(job.time_limit_s), "-o", csv_file, "--outputPaths=" + paths_file, "-s", "1"};
+}
+
+RunRecord cbsh2rtc_record(const Job& job, const std::string& csv, const std::string& csv_name,
+                          const std::string& paths, const std::string& paths_name) {
+    RunRecord r;
+    r.suite = job.suite;
+    r.map = job.map_name;
+    r.scen = job.scen;
+    r.instance = job.instance;
+    r.k = job.k;
+    r.solver = job.solver;
+    r.time_limit_s = job.time_limit_s;
+    std::istringstream in(csv);
+    std::string header, line, last;
+    int line_no = 0, last_no = 0;
+    while (std::getline(in, line)) {
+        ++line_no;
+        if (trim(line).empty()) continue;
+        if (header.empty()) header = line;
+        else last = line, last_no = line_no;
+    }
+    if (header.empty()) throw InputError(csv_name, 0, "empty (not a CBSH2-RTC results file)");
+    if (last.empty()) throw InputError(csv_name, line_no, "no result row after the header");
+    const std::vector<std::string> names = split_commas(header), values = split_commas(last);
+    std::map<std::string, std::string> field;
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) field[trim(names[i])] = trim(values[i]);
+    auto number = [&](const char* name) -> double {
+        const auto it = field.find(name);
+        if (it == field.end())
+            throw InputError(csv_name, 1, "no column \"" + std::string(name) + "\" (not a CBSH2-RTC results file)");
+        try {
+            std::size_t used = 0;
+            const double v = std::stod(it->second, &used);
+            if (used != it->second.size() || !std::isfinite(v)) throw std::invalid_argument("");
+            return v;
+        } catch (const std::exception&) {
+            throw InputError(csv_name, last_no, "column \"" + std::string(name) + "\" is \"" + it->second + "\", not a number");
+        }
+    };
+    r.runtime_s = number("runtime");
+    r.ct_expanded = std::llround(number("#high-level expanded"));
+    r.ct_generated = std::llround(number("#high-level generated"));
+    r.ll_expanded = std::llround(number("#low-level expanded"));
+    const long long cost = std::llround(number("solution cost"));
+    r.lower_bound = std::max<long long>(0, std::llround(number("min f value")));
+    if (cost < 0) {
+        r.status = "timeout";
+        return r;
+    }
+    if (paths.empty()) {
+        r.status = "error";
+        r.reason = "it reports a solution cost of " + std::to_string(cost) + " but wrote no paths (" + paths_name + ")";
+        return r;
+    }
+    r.status = "optimal";
+    r.soc = cost;
+    r.lower_bound = cost;
+    const Instance instance = read_instance(job.map_path, job.scen_path, job.k);
+    mapfv::ReadOptions ro;
+    ro.format = mapfv::PlanFormat::cbsh;
+    const mapfv::Plan plan = mapfv::parse_plan(paths, paths_name, ro);
+    mapfv::CheckOptions co;
+    co.claimed_soc = cost;
+    co.max_violations = 0;
+    const mapfv::Report report = mapfv::check_plan(to_mapfv(instance), plan, co);
+    r.valid = report.valid() ? "1" : "0";
+    r.violation = first_violation(report);
+    if (report.makespan) r.makespan = *report.makespan;
+    return r;
+}
+
+RunRecord run_external(const Job& job) {
+    std::string dir_template = (fs::temp_directory_path() / "hocbs-bench-XXXXXX").string();
+    if (!::mkdtemp(dir_template.data())) throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
+    const fs::path dir = dir_template;
+    const std::string csv = (dir / "result.csv").string(), paths = (dir / "paths.txt").string();
+    const std::string out = (dir / "output.txt").string();
+    const std::vector<std::string> args = cbsh2rtc_argv(job, csv, paths);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+
+    RunRecord r;
+    r.suite = job.suite, r.map = job.map_name, r.scen = job.scen, r.instance = job.instance, r.k = job.k;
+    r.solver = job.solver, r.time_limit_s = job.time_limit_s;
+    const auto started = std::chrono::steady_clock::now();
+    std::fflush(nullptr);
+    const pid_t parent = ::getpid();
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+        ::setpgid(0, 0);
+        if (!children::die_with_parent(parent)) ::_exit(70);
+        const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        const int null_in = ::open("/dev/null", O_RDONLY);
+        if (fd < 0 || null_in < 0) ::_exit(70);
+        ::dup2(null_in, 0);
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        ::execv(argv[0], argv.data());
+        std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
+        ::_exit(127);
+    }
+    ::setpgid(pid, pid);
+    children::add(-pid);
+    const double deadline = job.time_limit_s + std::max(1.0, 0.1 * job.time_limit_s);
+    int status = 0;
+    rusage usage{};
+    bool killed = false;
+    while (true) {
+        const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
+        if (done == pid) break;
+        if (done < 0 && errno != EINTR) throw std::runtime_error(std::string("wait4: ") + std::strerror(errno));
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (!killed && elapsed > deadline) {
+            ::kill(-pid, SIGKILL);
+            killed = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(elapsed < 1 ? 2 : 20));
+    }
+    ::kill(-pid, SIGKILL);  // leftovers of its group
+    children::remove(-pid);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const std::string output = read_all(out, 1 << 20);
+    try {
+        if (killed) {
+            r.status = "timeout";
+            r.runtime_s = wall;
+            r.reason = "killed after " + format_seconds(wall) + " s (it ran past its own time limit)";
+        } else if (WIFSIGNALED(status)) {
+            r.status = "crashed";
+            r.runtime_s = wall;
+            r.reason = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
+                       strsignal(WTERMSIG(status)) + "): " + last_lines(output, 3);
+        } else if (!fs::exists(csv)) {
+            r.status = "error";
+            r.runtime_s = wall;
+            r.reason = "exit status " + std::to_string(WEXITSTATUS(status)) + ", no results file: " + last_lines(output, 3);
+        } else {
+            r = cbsh2rtc_record(job, read_all(csv, 1 << 20), csv, read_all(paths, std::size_t{1} << 30), paths);
+        }
+    } catch (const InputError& e) {
+        r.status = "error";
+        r.reason = e.what();
+    } catch (const mapfv::InputError& e) {
+        r.status = "error";
+        r.reason = e.what();
+    }
+    r.peak_memory_bytes = static_cast<long long>(usage.ru_maxrss) * 1024;
+    r.host = host_name();
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    return r;
+}
+
+}  // namespace hocbs::bench
