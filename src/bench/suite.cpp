@@ -177,7 +177,7 @@ Suite parse_suite(const std::string& text, const std::string& file) {
     }
     if (!j.is_object()) fail(file, "suite", std::string("expected a JSON object, got ") + type_name(j));
     check_fields(file, "suite", j,
-                 {"name", "description", "variants", "time_limit_s", "memory_limit_mb", "seed",
+                 {"name", "description", "notes", "variants", "time_limit_s", "memory_limit_mb", "seed",
                   "instances"});
     Suite s;
     s.file = file;

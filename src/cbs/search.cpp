@@ -1,5 +1,5 @@
 // The CBS high level: best-first search over the constraint tree with a total,
-// explicit order (f, then fewer conflicts, then h, then node id), lazy conflict
+// explicit order (f, then fewer pairs of agents in conflict, then h, then node id), lazy conflict
 // classification, incremental conflict detection, and wall-clock, node and memory
 // limits that end the search with the best lower bound instead of failing.
 #include "cbs/search.hpp"
@@ -32,7 +32,20 @@ const char* to_string(SolveStatus s) {
 
 namespace {
 
-// The open list: CT nodes by f, then fewer conflicts, then smaller h, then node id.
+// The count that breaks ties between CT nodes of equal f (the open list) and decides a
+// bypass: the number of pairs of agents in conflict (as CBSH2-RTC, which keeps one
+// conflict per pair), or with "!count-conflicts" the number of conflicts.
+std::size_t tie_count(const CTNode& node, bool count_pairs) {
+    if (!count_pairs) return node.conflicts.size();
+    thread_local std::vector<std::uint64_t> pairs;
+    pairs.clear();
+    for (const Conflict& c : node.conflicts)
+        pairs.push_back((static_cast<std::uint64_t>(std::min(c.a1, c.a2)) << 32) | static_cast<std::uint32_t>(std::max(c.a1, c.a2)));
+    std::sort(pairs.begin(), pairs.end());
+    return static_cast<std::size_t>(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
+}
+
+// The open list: CT nodes by f, then the smaller tie count, then smaller h, then node id.
 // With `interleave`, two heaps that differ only in the last tie (oldest node first,
 // newest first) are popped in turn. The top of each has the least f of all open
 // nodes, so every pop is a best-first choice and the lower bound and optimality
@@ -42,7 +55,7 @@ namespace {
 // bypass) or popped makes its older entries stale.
 class OpenList {
 public:
-    explicit OpenList(bool interleave) : interleave_(interleave) {}
+    OpenList(bool interleave, bool count_pairs) : interleave_(interleave), count_pairs_(count_pairs) {}
 
     // A node is new to the newest-first order only if that order's own expansion made
     // it: that order then goes depth-first along its own line, undisturbed by the
@@ -51,7 +64,7 @@ public:
         if (node->id >= static_cast<int>(stamp_.size())) stamp_.resize(node->id + 1, -1);
         long long& stamp = stamp_[node->id];
         if (stamp < 0) stamp = turn_ ? ++stamps_ : 0;
-        const Entry e{node->f, node->conflicts.size(), node->h, node->id, stamp, ++node->open_version, node};
+        const Entry e{node->f, tie_count(*node, count_pairs_), node->h, node->id, stamp, ++node->open_version, node};
         oldest_first_.push(e);
         if (interleave_) newest_first_.push(e);
     }
@@ -99,6 +112,7 @@ private:
     }
 
     bool interleave_;
+    bool count_pairs_;
     bool turn_ = true;  // the heap of the last pop (true: newest first); the first pop takes the other
     std::vector<long long> stamp_;  // per node id, -1 until pushed
     long long stamps_ = 0;
@@ -284,13 +298,14 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
     return *best;
 }
 
-// Bypass: a child as cheap as `node` with fewer conflicts. Its paths satisfy the
-// child's constraints, a superset of the node's, at the node's cost, so they are an
+// Bypass: a child as cheap as `node` with a smaller tie count (fewer pairs of agents
+// in conflict). Its paths satisfy the child's constraints, a superset of the node's, at the node's cost, so they are an
 // optimal plan for the node too; the node takes them (its MDDs stay valid: every
 // agent's constraints and cost are unchanged, and so is its h, a bound on the node's
 // constraints) and is split again; the children are dropped.
 bool HighLevel::adopt_bypass(CTNode& node, const CTNode& child) {
-    if (child.g != node.g || child.conflicts.size() >= node.conflicts.size()) return false;
+    const bool pairs = ctx_.config().count_conflict_pairs;
+    if (child.g != node.g || tie_count(child, pairs) >= tie_count(node, pairs)) return false;
     node.paths = child.paths;
     node.conflicts = child.conflicts;
     // Classes kept in the child hold for the node too (agents whose constraints
@@ -327,7 +342,7 @@ void HighLevel::search(const std::vector<Constraint>& root_constraints) {
         return;
     }
     raise_lower_bound(root->f);
-    OpenList open(ctx_.config().interleaved_open);
+    OpenList open(ctx_.config().interleaved_open, ctx_.config().count_conflict_pairs);
     open.push(root);
     const Limits& limits = ctx_.limits();
     while (true) {
@@ -355,7 +370,7 @@ void HighLevel::search(const std::vector<Constraint>& root_constraints) {
             return finish(SolveStatus::kOptimal);
         }
         ++stats.ct_expanded;
-        // Split the node; a bypass (a child as cheap with fewer conflicts) hands its paths
+        // Split the node; a bypass (a child as cheap with a smaller tie count) hands its paths
         // to the node, which is split again at once, as one expansion (as in CBSH2-RTC),
         // until no child bypasses or no conflict is left.
         bool solved = false;

@@ -23,6 +23,7 @@ std::string SolverConfig::name() const {
     if (!interleaved_open) out += "!one-order";
     if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded) out += "!rect-late";
     if (rectangle && rectangle_cardinal_only) out += "!rect-cardinal";
+    if (!count_conflict_pairs) out += "!count-conflicts";
     if (corridor && !pseudo_corridor) out += "!no-pseudo";
     if (!feasibility_test) out += "!no-feasibility";
     if (head_on && (corridor || target) && !reasoning_first) out += "!headon-first";
@@ -87,6 +88,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
             config.rectangle_late_entrances = true;
         } else if (tag == "rect-cardinal" && config.rectangle) {
             config.rectangle_cardinal_only = true;
+        } else if (tag == "count-conflicts") {
+            config.count_conflict_pairs = false;
         } else if (tag == "headon-first" && config.reasoning_first) {
             config.reasoning_first = false;
         } else if (tag == "no-pseudo" && config.corridor) {

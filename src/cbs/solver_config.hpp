@@ -35,7 +35,8 @@ struct SolverConfig {
     bool corridor = false;
     bool target = false;
     // Bypass (Boyarski et al. 2015, part of ICBS): a child with the parent's cost and
-    // fewer conflicts gives its paths to the parent instead of being added. On for the
+    // fewer pairs of agents in conflict gives its paths to the parent instead of being
+    // added (and the parent is split again, in the same expansion). On for the
     // ICBS family (ICBS, CG, DG, WDG, as in CBSH2-RTC); "!no-bp" turns it off, "!bp"
     // turns it on for CBS.
     bool bypass = false;
@@ -53,6 +54,9 @@ struct SolverConfig {
     // Only cardinal rectangles (both exits beyond the box, tag "!rect-cardinal"); by
     // default semi- and non-cardinal rectangles are used too, as in CBSH.
     bool rectangle_cardinal_only = false;
+    // Ties between CT nodes of equal f, and bypasses, count the pairs of agents in
+    // conflict (as CBSH2-RTC); tag "!count-conflicts": the conflicts themselves.
+    bool count_conflict_pairs = true;
     // Corridor reasoning also on pseudo-corridors (CBSH2-RTC's name): a swap-like
     // meeting of two agents whose MDDs are single cells around the conflict, split as a
     // corridor of no cells on the edge they cross (reasoning/corridor.hpp). On with
@@ -84,7 +88,7 @@ struct SolverConfig {
 };
 
 // Parses a variant name; nullopt with no side effects if it is not one. Accepts the
-// suffix letters in any order and the tags "!no-bp", "!bp", "!one-order", "!rect-late", "!rect-cardinal", "!no-pseudo", "!no-feasibility", "!headon-first", "!full-id", "!unsafe:lemma4-as-printed",
+// suffix letters in any order and the tags "!no-bp", "!bp", "!one-order", "!rect-late", "!rect-cardinal", "!count-conflicts", "!no-pseudo", "!no-feasibility", "!headon-first", "!full-id", "!unsafe:lemma4-as-printed",
 // "!unsafe:no-additional-nodes", "!unsafe:dropped-constraint".
 std::optional<SolverConfig> config_from_name(std::string_view name);
 

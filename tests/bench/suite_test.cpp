@@ -54,7 +54,7 @@ TEST_CASE("suite parsing: errors name the file and the field", "[bench][suite]")
     CHECK(error_of(R"({"variants": ["CBS"], "instances": []})") == "suites/bad.json: suite: missing field \"name\"");
     CHECK(error_of(R"({"name": "t", "variants": ["CBS"], "instances": [], "time_limit": 5})") ==
           "suites/bad.json: suite: unknown field 'time_limit' (known: description, instances, memory_limit_mb, "
-          "name, seed, time_limit_s, variants)");
+          "name, notes, seed, time_limit_s, variants)");
     CHECK(error_of(R"({"name": "t", "variants": ["CBS"], "instances": []})") ==
           "suites/bad.json: instances: expected a non-empty list of instance entries");
     CHECK(error_of(R"({"name": "t", "variants": [], "instances": [{}]})") ==

@@ -173,6 +173,10 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+r!rect-cardinal")->name() == "WDG+r!rect-cardinal");
     CHECK_FALSE(config_from_name("WDG+r")->rectangle_cardinal_only);
     CHECK_FALSE(config_from_name("WDG!rect-cardinal"));
+    // Ties and bypasses count pairs of agents in conflict; a tag counts conflicts.
+    CHECK(config_from_name("CBS")->count_conflict_pairs);
+    CHECK_FALSE(config_from_name("WDG+hrct!count-conflicts")->count_conflict_pairs);
+    CHECK(config_from_name("WDG+hrct!count-conflicts")->name() == "WDG+hrct!count-conflicts");
     // Pseudo-corridors: on with corridor reasoning, a tag turns them off.
     CHECK(config_from_name("WDG+rct")->pseudo_corridor);
     CHECK_FALSE(config_from_name("WDG+rct!no-pseudo")->pseudo_corridor);

@@ -29,6 +29,9 @@ std::vector<std::string> variants_under_test() {
     names.push_back("WDG+hrct!rect-late");
     // Cardinal rectangles only (semi- and non-cardinal ones are used by default).
     names.push_back("WDG+hrct!rect-cardinal");
+    // Ties and bypasses by the number of conflicts instead of conflicting pairs.
+    names.push_back("WDG+hrct!count-conflicts");
+    names.push_back("ICBS!count-conflicts");
     // WDG whose pair sub-searches stop after one node: edge weights from cut-short
     // searches, inherited down the tree.
     names.push_back("WDG+hrct!pair-nodes=1");
