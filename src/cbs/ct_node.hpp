@@ -14,6 +14,8 @@
 
 namespace hocbs {
 
+struct SplitRule;
+
 struct NodeProof;  // cbs/proof_log.hpp: what a certificate records of the node
 
 struct CTNode {
@@ -30,7 +32,7 @@ struct CTNode {
     long long f = 0;                                     // max(g + h, parent's f)
     bool h_computed = false;
     int open_version = 0;                                // the open list's entries of it that count
-    std::string rule;                                    // the split rule that made it
+    const SplitRule* rule = nullptr;                     // the split rule that made it (null: the root)
     std::shared_ptr<NodeProof> proof;                    // with proof logging only
 
     const Path& path(int agent) const { return *paths[agent]; }

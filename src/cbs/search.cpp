@@ -147,7 +147,7 @@ private:
     // A child of `parent` with `constraints` added, or null when some agent has no
     // path then (with proof logging, *pruned is set to the pruned child's index).
     CTNode* make_child(CTNode& parent, const std::vector<Constraint>& constraints,
-                       const std::string& rule, int* pruned = nullptr);
+                       const SplitRule* rule, int* pruned = nullptr);
     int compute_h(CTNode& node);
     // With proof logging: records the tree explored in the log (docs/certificates.md).
     void log_tree();
@@ -189,7 +189,7 @@ CTNode* HighLevel::make_root(const std::vector<Constraint>& root_constraints) {
 }
 
 CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& constraints,
-                              const std::string& rule, int* pruned) {
+                              const SplitRule* rule, int* pruned) {
     auto child = std::make_unique<CTNode>();
     child->id = static_cast<int>(nodes_.size());
     child->depth = parent.depth + 1;
@@ -386,7 +386,7 @@ void HighLevel::search(const std::vector<Constraint>& root_constraints) {
             bool bypassed = false;
             for (const std::vector<Constraint>& constraints : split.children) {
                 int pruned = -1;
-                if (CTNode* child = make_child(*node, constraints, split.rule->name, logging ? &pruned : nullptr)) {
+                if (CTNode* child = make_child(*node, constraints, split.rule, logging ? &pruned : nullptr)) {
                     children.push_back(child);
                     if (logging) proof_children.push_back(child->id);
                     if (ctx_.config().bypass && adopt_bypass(*node, *child)) {

@@ -8,6 +8,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "cbs/solver_config.hpp"
@@ -50,6 +51,10 @@ struct Limits {
     // with `proof_agents` mapping its agents to the logged instance's (empty: the same).
     ProofLog* proof = nullptr;
     std::vector<int> proof_agents;
+    // Set by a search for its sub-searches (on the same grid): its cache of the low
+    // level's deadlines (keyed by goal and blocked cells, so independent of agent
+    // numbers), shared instead of each pair search computing them again.
+    std::unordered_map<std::string, std::vector<int>>* deadline_cache = nullptr;
     // For a process that exits right after the solve (hocbs solve, a bench run): the
     // search's memory is not freed but left to the exit, which saves its teardown
     // (0.2 s after a 1 s search; freeing a big tree can take seconds) so that the

@@ -197,11 +197,12 @@ std::optional<Path> SearchContext::low_level(const CTNode& node, int agent, cons
         const std::vector<std::pair<Cell, int>> blocks = earliest_blocks(table);
         std::string key(reinterpret_cast<const char*>(&request.goal), sizeof request.goal);
         key.append(reinterpret_cast<const char*>(blocks.data()), blocks.size() * sizeof blocks[0]);
-        auto it = deadline_cache_.find(key);
-        if (it == deadline_cache_.end()) {
-            if (deadline_cache_.size() >= per_cell_cache_entries()) deadline_cache_.clear();
+        auto& cache = deadline_cache();
+        auto it = cache.find(key);
+        if (it == cache.end()) {
+            if (cache.size() >= per_cell_cache_entries()) cache.clear();
             budget().check();
-            it = deadline_cache_.emplace(std::move(key), deadlines(grid(), request.goal, blocks)).first;
+            it = cache.emplace(std::move(key), deadlines(grid(), request.goal, blocks)).first;
         }
         request.deadlines = &it->second;
     }

@@ -89,6 +89,12 @@ public:
     // limits when that is null): every long loop polls it.
     Budget& budget() const { return *budget_; }
 
+    // The low level's deadlines, per goal and blocked cells: the caller's cache
+    // (Limits::deadline_cache, for sub-searches) or this search's own.
+    std::unordered_map<std::string, std::vector<int>>& deadline_cache() {
+        return limits_.deadline_cache ? *limits_.deadline_cache : deadline_cache_;
+    }
+
 private:
     // Entries a cache of one int per grid cell may hold (about 4 million cells in all).
     std::size_t per_cell_cache_entries() const;
@@ -111,7 +117,7 @@ private:
     std::unordered_map<std::string, int> arrival_cache_;    // see earliest_arrival()
     std::unordered_map<std::string, bool> bounded_cache_;   // see has_path_within()
     std::size_t bounded_cache_bytes_ = 0;                     // of its keys
-    std::unordered_map<std::string, std::vector<int>> deadline_cache_;  // see plan()
+    std::unordered_map<std::string, std::vector<int>> deadline_cache_;  // see plan(); or the caller's
     std::unordered_map<std::string, MddPtr> mdd_cache_;
     long long mdd_cache_size_ = 0;                            // MDD nodes held by the cache
     ConflictAvoidanceTable avoid_;  // of the paths in avoid_paths_

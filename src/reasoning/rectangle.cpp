@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdlib>
-#include <tuple>
 
 namespace hocbs {
 
@@ -48,18 +47,25 @@ std::vector<Candidate> exits(const Grid& grid, const Path& path, const Mdd& mdd,
 
 int sign(int x) { return (x > 0) - (x < 0); }
 
-// Does the barrier forbid a cell of the agent's path?
-bool cuts_path(const Grid& grid, const Path& path, const Constraint& barrier, Cell goal) {
-    ConstraintTable table(grid, goal);
-    table.add(barrier);
-    return !path_satisfies(path, table);
+// Does barrier b forbid the agent to be at v at time t? (The cell d steps before its
+// end, at time b.t - d; constraint.hpp.)
+bool barrier_forbids(const Grid& grid, const Constraint& b, Cell v, int t) {
+    const Point p = grid.point(v), from = grid.point(b.cell), to = grid.point(b.cell2);
+    const bool on = from.x == to.x ? p.x == to.x && std::min(from.y, to.y) <= p.y && p.y <= std::max(from.y, to.y)
+                                   : p.y == to.y && std::min(from.x, to.x) <= p.x && p.x <= std::max(from.x, to.x);
+    return on && t == b.t - (std::abs(p.x - to.x) + std::abs(p.y - to.y));
+}
+
+// Does the barrier forbid a cell of the agent's path (which stays at its last cell)?
+bool cuts_path(const Grid& grid, const Path& path, const Constraint& barrier) {
+    for (int t = 0; t <= barrier.t; ++t)
+        if (barrier_forbids(grid, barrier, cell_at(path, t), t)) return true;
+    return false;
 }
 
 // Does the barrier forbid a cell of every path of the MDD (so it raises the cost)?
-int cuts_mdd(const Grid& grid, const Mdd& mdd, const Constraint& barrier, Cell goal) {
-    ConstraintTable table(grid, goal);
-    table.add(barrier);
-    return mdd.every_path_hits([&](Cell v, int t) { return !table.vertex_allowed(v, t); }) ? 1 : 0;
+bool cuts_mdd(const Grid& grid, const Mdd& mdd, const Constraint& barrier) {
+    return mdd.every_path_hits([&](Cell v, int t) { return barrier_forbids(grid, barrier, v, t); });
 }
 
 // The rectangle of entrance/exit pairs (s1, g1) for a1 and (s2, g2) for a2, if they
@@ -202,37 +208,50 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
         for (const Segment& seg2 : segs2) {
             Frame frame;
             std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, seg1, seg2, cardinal_only, frame);
-            // A one-cell box is just the vertex conflict itself.
+            // A one-cell box is just the vertex conflict itself. Both barriers must cut
+            // the current paths (so that each child excludes them).
             if (!r || r->area <= 1) continue;
-            // Both barriers must cut the current paths (so each child excludes them),
-            // and the class counts the agents whose every MDD path they cut.
-            if (!cuts_path(grid, p1, r->barrier1, ctx.instance().goals[c.a1]) ||
-                !cuts_path(grid, p2, r->barrier2, ctx.instance().goals[c.a2]))
-                continue;
-            const int cut = cuts_mdd(grid, m1, r->barrier1, ctx.instance().goals[c.a1]) +
-                            cuts_mdd(grid, m2, r->barrier2, ctx.instance().goals[c.a2]);
-            r->cls = cut == 2 ? ConflictClass::kCardinal : cut == 1 ? ConflictClass::kSemiCardinal : ConflictClass::kNonCardinal;
+            if (!cuts_path(grid, p1, r->barrier1) || !cuts_path(grid, p2, r->barrier2)) continue;
             boxes.emplace_back(*r, frame);
         }
-    // The best first: the highest class, then the largest area.
-    std::stable_sort(boxes.begin(), boxes.end(), [](const auto& x, const auto& y) {
-        return std::tuple(x.first.cls, x.first.area) > std::tuple(y.first.cls, y.first.area);
-    });
+    // Largest first; segments of different entrances and exits often give the same box.
+    std::stable_sort(boxes.begin(), boxes.end(),
+                     [](const auto& x, const auto& y) { return x.first.area > y.first.area; });
+    // The class: does each barrier cut every MDD path of its agent? (Memoised per
+    // barrier: the MDD walk is the costly part.)
+    std::vector<std::pair<Constraint, bool>> cut_memo;
+    auto cuts = [&](const Mdd& mdd, const Constraint& b) {
+        for (const auto& [known, cut] : cut_memo)
+            if (known == b) return cut;
+        const bool cut = cuts_mdd(grid, mdd, b);
+        cut_memo.emplace_back(b, cut);
+        return cut;
+    };
     // An agent whose segment starts at its start is on schedule (its distances are at
     // least the Manhattan ones); a later entrance is checked, and guarded if it fails
-    // (with "!rect-late"; without it such a box is not used).
+    // (with "!rect-late"; without it such a box is not used). The best box: two
+    // children before a guarded split, then the highest class, then the largest area.
     const bool late = ctx.config().rectangle_late_entrances;
     const bool unguarded = ctx.config().unsafe == UnsafeSplit::kRectangleUnguarded;
     std::optional<Rectangle> best;
+    auto better = [](const Rectangle& x, const Rectangle& y) {
+        if (x.num_children() != y.num_children()) return x.num_children() < y.num_children();
+        if (x.cls != y.cls) return x.cls > y.cls;
+        return x.area > y.area;
+    };
     for (auto& [r, frame] : boxes) {
         const bool h1 = frame.a1_horizontal;
         r.guard1 = r.ts1 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a1), frame, h1);
         r.guard2 = r.ts2 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a2), frame, !h1);
+        if ((r.guard1 || r.guard2) && !late) continue;
+        const int cut = int{cuts(m1, r.barrier1)} + int{cuts(m2, r.barrier2)};
+        r.cls = cut == 2 ? ConflictClass::kCardinal : cut == 1 ? ConflictClass::kSemiCardinal : ConflictClass::kNonCardinal;
         // A guarded split is used for cardinal boxes only (then all its children raise
         // a cost: the entrances are MDD singletons).
-        if ((r.guard1 || r.guard2) && (!late || r.cls != ConflictClass::kCardinal)) continue;
-        if (!best || r.num_children() < best->num_children()) best = r;
-        if (best->num_children() == 2) break;  // boxes are sorted: the best with two children
+        if ((r.guard1 || r.guard2) && r.cls != ConflictClass::kCardinal) continue;
+        if (!best || better(r, *best)) best = r;
+        // In area order, the first cardinal two-child box is the best there is.
+        if (best->num_children() == 2 && best->cls == ConflictClass::kCardinal) break;
     }
     return best;
 }
