@@ -142,11 +142,21 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node, std::vector<H
         return std::to_string(p.first) + '/' + std::to_string(p.second) + '/' + std::to_string(s1.size()) + ':' +
                s1 + s2;
     };
+    // Bounded by the bytes of its keys (about 64 MB; keys grow with the constraints):
+    // emptied between nodes, never while this node holds references into it.
+    if (memo_bytes_ > (std::size_t{64} << 20)) {
+        memo_.clear();
+        memo_bytes_ = 0;
+    }
     std::vector<std::pair<int, int>> dependent;
     std::vector<PairEntry*> entries;
     for (const auto& p : pairs) {
         // (References into an unordered_map stay valid.)
-        PairEntry& entry = memo_[key_of(p, signature_of(p.first), signature_of(p.second))];
+        std::string key = key_of(p, signature_of(p.first), signature_of(p.second));
+        const std::size_t key_bytes = key.size();
+        const auto [slot, inserted] = memo_.try_emplace(std::move(key));
+        if (inserted) memo_bytes_ += key_bytes;
+        PairEntry& entry = slot->second;
         // A pair whose sub-search was cut short at the parent is not searched again:
         // the parent's bound holds here too (the child's constraints on the two agents
         // include the parent's, so its two-agent optimum is no smaller), and searching

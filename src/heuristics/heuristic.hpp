@@ -42,6 +42,7 @@ private:
     };
     int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry);
     std::unordered_map<std::string, PairEntry> memo_;
+    std::size_t memo_bytes_ = 0;  // of memo_'s keys
     long long pair_solves_ = 0;
     long long memo_hits_ = 0;
 };
