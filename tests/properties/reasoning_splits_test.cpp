@@ -79,6 +79,7 @@ unsigned satisfied_children(const Grid& grid, const Split& split, int agent, Cel
 struct SplitAudit {
     int checked = 0;  // splits enumerated
     std::map<std::string, int> rules;
+    int rectangles_below_cardinal = 0;  // rectangle splits audited whose class is semi- or non-cardinal
     std::string failure;  // first problem found
     Stats stats;          // of the audited solve
 };
@@ -113,6 +114,8 @@ SplitAudit audit_splits(const Instance& inst, const std::string& variant, int no
         const std::optional<std::vector<Path>> paths_b = obeying(std::move(*all_b), b);
         ++audit.checked;
         ++audit.rules[split.rule->name];
+        if (conflict.kind == ConflictKind::kRectangle && conflict.cls != ConflictClass::kCardinal)
+            ++audit.rectangles_below_cardinal;
         const std::string where = split.rule->name + " at " + describe(conflict, inst.grid) + ": ";
         // Progress: each child forbids the current pair of paths.
         auto pad = [&](const Path& p) {
@@ -230,6 +233,43 @@ TEST_CASE("properties: rectangle splits with an entrance after time 0 lose no so
             RC_ASSERT(audit.failure == "");
         });
     }
+}
+
+TEST_CASE("properties: semi- and non-cardinal rectangle splits lose no solution (enumerated)") {
+    // Rectangles whose exits do not cross (an agent may pass its barrier beyond the
+    // box) are split like cardinal ones; the audit must see some and pass them all.
+    int below_cardinal = 0;
+    // Two agents alone find a way around each other whenever one exists, so a third,
+    // parked in the column right of the box, keeps a2 from passing its barrier there,
+    // while a2's MDD (which ignores other agents) still has that way: a1 from (0,1) to
+    // (x1,y1) crosses the box's columns, a2 from (1,0) to (w-1,y2) its rows.
+    // Five instances per case: about 6 % of them make such a split, so that a run of
+    // 60 cases (ctest) misses all with odds of about 1e-8.
+    rc::prop("rectangles below cardinal", [&below_cardinal] {
+        for (int rep = 0; rep < 5; ++rep) {
+            const int w = *rc::gen::inRange(5, 7), h = *rc::gen::inRange(4, 6);
+            const int x1 = *rc::gen::inRange(2, w - 1), y1 = *rc::gen::inRange(2, h);
+            const int y2 = *rc::gen::inRange(y1, h), park = *rc::gen::inRange(1, y1 + 1);
+            std::vector<bool> blocked(static_cast<std::size_t>(w * h), false);
+            const int walls = *rc::gen::inRange(0, 2);
+            for (int i = 0; i < walls; ++i) blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
+            Instance inst;
+            inst.grid = Grid(w, h, blocked);
+            const Grid& g = inst.grid;
+            inst.starts = {g.cell(0, 1), g.cell(1, 0), g.cell(w - 1, park)};
+            inst.goals = {g.cell(x1, y1), g.cell(w - 1, y2), g.cell(w - 1, park)};
+            bool usable = inst.goals[1] != inst.goals[2];
+            for (Cell c : inst.starts) usable = usable && g.is_free(c);
+            for (Cell c : inst.goals) usable = usable && g.is_free(c);
+            if (!usable) continue;
+            const SplitAudit audit = audit_splits(inst, "ICBS+r", 60, 8);
+            below_cardinal += audit.rectangles_below_cardinal;
+            RC_CLASSIFY(audit.rectangles_below_cardinal > 0, "semi- or non-cardinal rectangle audited");
+            RC_ASSERT(audit.failure == "");
+        }
+    });
+    INFO("semi- or non-cardinal rectangle splits audited: " << below_cardinal);
+    CHECK(below_cardinal > 0);
 }
 
 TEST_CASE("properties: every split made by the reasoning variants loses no solution (enumerated)") {
