@@ -47,25 +47,34 @@ std::vector<Candidate> exits(const Grid& grid, const Path& path, const Mdd& mdd,
 
 int sign(int x) { return (x > 0) - (x < 0); }
 
-// Does barrier b forbid the agent to be at v at time t? (The cell d steps before its
-// end, at time b.t - d; constraint.hpp.)
-bool barrier_forbids(const Grid& grid, const Constraint& b, Cell v, int t) {
-    const Point p = grid.point(v), from = grid.point(b.cell), to = grid.point(b.cell2);
-    const bool on = from.x == to.x ? p.x == to.x && std::min(from.y, to.y) <= p.y && p.y <= std::max(from.y, to.y)
-                                   : p.y == to.y && std::min(from.x, to.x) <= p.x && p.x <= std::max(from.x, to.x);
-    return on && t == b.t - (std::abs(p.x - to.x) + std::abs(p.y - to.y));
-}
+// The cells a barrier forbids: cells[d] at time t_end - d (constraint.hpp).
+struct BarrierCells {
+    int t_end = 0;
+    std::vector<Cell> cells;
+    BarrierCells(const Grid& grid, const Constraint& b) : t_end(b.t) {
+        const Point from = grid.point(b.cell), to = grid.point(b.cell2);
+        const int dx = (from.x > to.x) - (from.x < to.x), dy = (from.y > to.y) - (from.y < to.y);
+        const int len = std::abs(from.x - to.x) + std::abs(from.y - to.y);
+        for (int d = 0; d <= len && t_end - d >= 0; ++d) cells.push_back(grid.cell(to.x + d * dx, to.y + d * dy));
+    }
+    bool forbids(Cell v, int t) const {
+        const int d = t_end - t;
+        return d >= 0 && d < static_cast<int>(cells.size()) && cells[static_cast<std::size_t>(d)] == v;
+    }
+};
 
 // Does the barrier forbid a cell of the agent's path (which stays at its last cell)?
 bool cuts_path(const Grid& grid, const Path& path, const Constraint& barrier) {
-    for (int t = 0; t <= barrier.t; ++t)
-        if (barrier_forbids(grid, barrier, cell_at(path, t), t)) return true;
+    const BarrierCells b(grid, barrier);
+    for (std::size_t d = 0; d < b.cells.size(); ++d)
+        if (cell_at(path, b.t_end - static_cast<int>(d)) == b.cells[d]) return true;
     return false;
 }
 
 // Does the barrier forbid a cell of every path of the MDD (so it raises the cost)?
 bool cuts_mdd(const Grid& grid, const Mdd& mdd, const Constraint& barrier) {
-    return mdd.every_path_hits([&](Cell v, int t) { return barrier_forbids(grid, barrier, v, t); });
+    const BarrierCells b(grid, barrier);
+    return mdd.every_path_hits([&](Cell v, int t) { return b.forbids(v, t); });
 }
 
 // The rectangle of entrance/exit pairs (s1, g1) for a1 and (s2, g2) for a2, if they
