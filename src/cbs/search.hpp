@@ -8,7 +8,6 @@
 #include <functional>
 #include <limits>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "cbs/solver_config.hpp"
@@ -26,6 +25,7 @@ struct CTNode;
 struct Conflict;
 struct Split;
 class ProofLog;
+struct SearchCaches;  // cbs/search_context.hpp
 // Called for every split the high level makes (node, the conflict chosen, the children's
 // constraints) before the children are generated: lets audits check each split.
 using SplitObserver = std::function<void(const CTNode&, const Conflict&, const Split&)>;
@@ -51,10 +51,10 @@ struct Limits {
     // with `proof_agents` mapping its agents to the logged instance's (empty: the same).
     ProofLog* proof = nullptr;
     std::vector<int> proof_agents;
-    // Set by a search for its sub-searches (on the same grid): its cache of the low
-    // level's deadlines (keyed by goal and blocked cells, so independent of agent
-    // numbers), shared instead of each pair search computing them again.
-    std::unordered_map<std::string, std::vector<int>>* deadline_cache = nullptr;
+    // Set by a search for its sub-searches (on the same grid): its caches of MDDs and
+    // of the low level's deadlines, keyed by cells and constraints (not by agent
+    // numbers), shared instead of each pair search building them again.
+    SearchCaches* caches = nullptr;
     // For a process that exits right after the solve (hocbs solve, a bench run): the
     // search's memory is not freed but left to the exit, which saves its teardown
     // (0.2 s after a 1 s search; freeing a big tree can take seconds) so that the

@@ -197,7 +197,7 @@ std::optional<Path> SearchContext::low_level(const CTNode& node, int agent, cons
         const std::vector<std::pair<Cell, int>> blocks = earliest_blocks(table);
         std::string key(reinterpret_cast<const char*>(&request.goal), sizeof request.goal);
         key.append(reinterpret_cast<const char*>(blocks.data()), blocks.size() * sizeof blocks[0]);
-        auto& cache = deadline_cache();
+        auto& cache = caches().deadlines;
         auto it = cache.find(key);
         if (it == cache.end()) {
             if (cache.size() >= per_cell_cache_entries()) cache.clear();
@@ -218,9 +218,13 @@ const Mdd& SearchContext::mdd(CTNode& node, int agent) {
     if (!node.mdds[agent]) {
         PhaseTimer timer(stats_.time_mdd_s);
         const int cost = path_cost(node.path(agent), instance_.goals[agent]);
+        // Keyed by the agent's cells, not its number: a pair search (agents renumbered)
+        // finds the MDDs its caller built, and the other way round.
         std::string key = constraint_signature(node, agent);
-        for (int x : {agent, cost}) key.append(reinterpret_cast<const char*>(&x), sizeof x);
-        if (auto it = mdd_cache_.find(key); it != mdd_cache_.end()) {
+        for (int x : {instance_.starts[agent], instance_.goals[agent], cost})
+            key.append(reinterpret_cast<const char*>(&x), sizeof x);
+        SearchCaches& cache = caches();
+        if (auto it = cache.mdds.find(key); it != cache.mdds.end()) {
             node.mdds[agent] = it->second;
             ++stats_.mdd_cache_hits;
         } else {
@@ -232,12 +236,12 @@ const Mdd& SearchContext::mdd(CTNode& node, int agent) {
             assert(!node.mdds[agent]->empty());
             // Bounded: past about 8 million MDD nodes the cache starts over.
             constexpr long long kCacheLimit = 8'000'000;
-            mdd_cache_size_ += node.mdds[agent]->size();
-            if (mdd_cache_size_ > kCacheLimit) {
-                mdd_cache_.clear();
-                mdd_cache_size_ = node.mdds[agent]->size();
+            cache.mdd_nodes += node.mdds[agent]->size();
+            if (cache.mdd_nodes > kCacheLimit) {
+                cache.mdds.clear();
+                cache.mdd_nodes = node.mdds[agent]->size();
             }
-            mdd_cache_.emplace(std::move(key), node.mdds[agent]);
+            cache.mdds.emplace(std::move(key), node.mdds[agent]);
         }
     }
     return *node.mdds[agent];

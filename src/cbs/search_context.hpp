@@ -20,6 +20,16 @@
 
 namespace hocbs {
 
+// What a search caches by cells and constraints rather than by agent numbers, so that
+// its sub-searches (WDG's pair searches, agents renumbered) can share it: MDDs by start,
+// goal, cost and constraint signature, and the low level's deadlines by goal and
+// blocked cells. Each is bounded (it starts over when full).
+struct SearchCaches {
+    std::unordered_map<std::string, std::vector<int>> deadlines;  // see SearchContext::plan()
+    std::unordered_map<std::string, MddPtr> mdds;
+    long long mdd_nodes = 0;  // MDD nodes held by `mdds`
+};
+
 class SearchContext {
 public:
     SearchContext(const Instance& instance, const DistanceTable& distances,
@@ -89,11 +99,9 @@ public:
     // limits when that is null): every long loop polls it.
     Budget& budget() const { return *budget_; }
 
-    // The low level's deadlines, per goal and blocked cells: the caller's cache
-    // (Limits::deadline_cache, for sub-searches) or this search's own.
-    std::unordered_map<std::string, std::vector<int>>& deadline_cache() {
-        return limits_.deadline_cache ? *limits_.deadline_cache : deadline_cache_;
-    }
+    // The caches keyed by cells and constraints: the caller's (Limits::caches, for
+    // sub-searches on the same grid) or this search's own.
+    SearchCaches& caches() { return limits_.caches ? *limits_.caches : own_caches_; }
 
 private:
     // Entries a cache of one int per grid cell may hold (about 4 million cells in all).
@@ -117,9 +125,7 @@ private:
     std::unordered_map<std::string, int> arrival_cache_;    // see earliest_arrival()
     std::unordered_map<std::string, bool> bounded_cache_;   // see has_path_within()
     std::size_t bounded_cache_bytes_ = 0;                     // of its keys
-    std::unordered_map<std::string, std::vector<int>> deadline_cache_;  // see plan(); or the caller's
-    std::unordered_map<std::string, MddPtr> mdd_cache_;
-    long long mdd_cache_size_ = 0;                            // MDD nodes held by the cache
+    SearchCaches own_caches_;
     ConflictAvoidanceTable avoid_;  // of the paths in avoid_paths_
     std::vector<std::shared_ptr<const Path>> avoid_paths_;    // per agent, null if absent
     static inline const std::shared_ptr<const Path> kNoPath{};

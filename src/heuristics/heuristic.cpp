@@ -84,7 +84,7 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     limits.node_limit = ctx.config().wdg_pair_node_limit;
     limits.budget = &ctx.budget();  // a limit reached inside ends the whole search
     limits.within_search = true;
-    limits.deadline_cache = &ctx.deadline_cache();  // the same grid: goals and blocks mean the same
+    limits.caches = &ctx.caches();  // the same grid: cells and constraints mean the same
     if (ProofLog* log = ctx.limits().proof) {
         limits.proof = log;
         const std::vector<int>& outer = ctx.limits().proof_agents;
