@@ -20,8 +20,9 @@ const char* to_string(ClaimVerdict v) {
 
 ClaimResult audit_claim(const Instance& inst, const mapfv::Plan& plan, const ClaimOptions& options) {
     const std::string variant = options.variant.empty() ? default_variant() : options.variant;
-    const std::optional<SolverConfig> config = config_from_name(variant);
-    if (!config || !implemented(*config)) throw std::invalid_argument("unknown solver variant '" + variant + "'");
+    std::string why;
+    const std::optional<SolverConfig> config = config_from_name(variant, &why);
+    if (!config) throw std::invalid_argument("unknown solver variant '" + variant + "': " + why);
     ClaimResult r;
     const mapfv::Instance minst = to_mapfv(inst);
     mapfv::CheckOptions check;

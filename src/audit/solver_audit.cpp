@@ -365,9 +365,9 @@ std::vector<std::pair<std::string, Solver>> variant_solvers(const std::vector<st
                                                            const Limits& limits, double time_per_agent_s) {
     std::vector<std::pair<std::string, Solver>> out;
     for (const std::string& name : names) {
-        const std::optional<SolverConfig> config = config_from_name(name);
-        if (!config) throw std::invalid_argument("unknown solver variant '" + name + "'");
-        if (!implemented(*config)) throw std::invalid_argument("solver variant '" + name + "' is not implemented yet");
+        std::string why;
+        const std::optional<SolverConfig> config = config_from_name(name, &why);
+        if (!config) throw std::invalid_argument("unknown solver variant '" + name + "': " + why);
         out.emplace_back(config->name(), variant_solver(*config, limits, time_per_agent_s));
     }
     return out;

@@ -87,10 +87,11 @@ RunRecord run_job(const Job& job, bool exiting) {
     if (!job.external_bin.empty()) return run_external(job);
     RunRecord r = base_record(job);
     try {
-        const std::optional<SolverConfig> config = config_from_name(job.solver);
+        std::string why;
+        const std::optional<SolverConfig> config = config_from_name(job.solver, &why);
         if (!config) {
             r.status = "error";
-            r.reason = "variant '" + job.solver + "' is not available in this build";
+            r.reason = "variant '" + job.solver + "' is not available in this build: " + why;
             return r;
         }
         const Instance instance = read_instance(job.map_path, job.scen_path, job.k);

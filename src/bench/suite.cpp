@@ -361,15 +361,16 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
             for (const std::string& n : variant_names()) variants.push_back(n);
             continue;
         }
-        const auto config = config_from_name(v);
+        std::string why;
+        const auto config = config_from_name(v, &why);
         if (!config) {
             if (opts.skip_unavailable_variants) {
                 if (warnings)
-                    warnings->push_back("variant '" + v + "' is not available in this build: skipped");
+                    warnings->push_back("variant '" + v + "' is not available in this build (" + why + "): skipped");
                 continue;
             }
             fail(file, "variants",
-                 "variant '" + v + "' is not available in this build (known: " + known_list() +
+                 "variant '" + v + "' is not available in this build: " + why + " (the table: " + known_list() +
                      "; pass --skip-unavailable to run the others)");
         }
         variants.push_back(config->name());

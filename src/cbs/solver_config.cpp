@@ -1,6 +1,7 @@
 // The variant table: names <-> configurations.
 #include "cbs/solver_config.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 namespace hocbs {
@@ -40,7 +41,11 @@ std::string SolverConfig::name() const {
     return out;
 }
 
-std::optional<SolverConfig> config_from_name(std::string_view name) {
+std::optional<SolverConfig> config_from_name(std::string_view name, std::string* why) {
+    auto reject = [why](std::string reason) -> std::optional<SolverConfig> {
+        if (why) *why = std::move(reason);
+        return std::nullopt;
+    };
     SolverConfig config;
     std::vector<std::string_view> tags;
     while (true) {
@@ -49,6 +54,7 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
         tags.push_back(name.substr(bang + 1));
         name = name.substr(0, bang);
     }
+    std::reverse(tags.begin(), tags.end());
     const auto plus = name.find('+');
     const std::string_view base = name.substr(0, plus);
     if (base == "CBS") {
@@ -58,72 +64,84 @@ std::optional<SolverConfig> config_from_name(std::string_view name) {
         config.prioritize_conflicts = true;
         config.heuristic = base == "CG" ? Heuristic::kCG : base == "DG" ? Heuristic::kDG : Heuristic::kWDG;
     } else {
-        return std::nullopt;
+        return reject("the base '" + std::string(base) + "' is none of CBS, ICBS, CG, DG, WDG");
     }
     if (plus != std::string_view::npos) {
         const std::string_view suffix = name.substr(plus + 1);
-        if (suffix.empty()) return std::nullopt;
+        if (suffix.empty()) return reject("nothing after '+' (the suffix letters are h, r, c, t)");
         for (char c : suffix) {
             bool* flag = c == 'h'   ? &config.head_on
                          : c == 'r' ? &config.rectangle
                          : c == 'c' ? &config.corridor
                          : c == 't' ? &config.target
                                     : nullptr;
-            if (!flag || *flag) return std::nullopt;
+            if (!flag) return reject("the suffix letter '" + std::string(1, c) + "' is none of h, r, c, t");
+            if (*flag) return reject("the suffix letter '" + std::string(1, c) + "' is given twice");
             *flag = true;
         }
         // The reasoning modules need the MDD classification of ICBS.
-        if (!config.prioritize_conflicts) return std::nullopt;
+        if (!config.prioritize_conflicts)
+            return reject("CBS has no conflict classification for '+" + std::string(suffix) + "' (use ICBS+" +
+                          std::string(suffix) + ")");
     }
     config.bypass = config.prioritize_conflicts;
     config.reasoning_first = config.head_on && (config.corridor || config.target);
     for (std::string_view tag : tags) {
-        if (tag == "no-bp" && config.prioritize_conflicts) {
+        auto needs = [&](const char* what) { return reject("the tag '!" + std::string(tag) + "' needs " + what); };
+        if (tag == "no-bp") {
+            if (!config.prioritize_conflicts) return needs("a base with bypass (ICBS, CG, DG, WDG)");
             config.bypass = false;
-        } else if (tag == "bp" && !config.prioritize_conflicts) {
+        } else if (tag == "bp") {
+            if (config.prioritize_conflicts) return needs("CBS (the other bases have bypass already)");
             config.bypass = true;
         } else if (tag == "one-order") {
             config.interleaved_open = false;
-        } else if (tag == "rect-late" && config.rectangle) {
+        } else if (tag == "rect-late") {
+            if (!config.rectangle) return needs("+r");
             config.rectangle_late_entrances = true;
-        } else if (tag == "rect-cardinal" && config.rectangle) {
+        } else if (tag == "rect-cardinal") {
+            if (!config.rectangle) return needs("+r");
             config.rectangle_cardinal_only = true;
         } else if (tag == "count-conflicts") {
             config.count_conflict_pairs = false;
-        } else if (tag == "headon-first" && config.reasoning_first) {
+        } else if (tag == "headon-first") {
+            if (!config.reasoning_first) return needs("+h with +c or +t");
             config.reasoning_first = false;
-        } else if (tag == "no-pseudo" && config.corridor) {
+        } else if (tag == "no-pseudo") {
+            if (!config.corridor) return needs("+c");
             config.pseudo_corridor = false;
         } else if (tag == "no-feasibility") {
             config.feasibility_test = false;
-        } else if (tag.starts_with("pair-nodes=") && config.heuristic == Heuristic::kWDG) {
+        } else if (tag.starts_with("pair-nodes=")) {
+            if (config.heuristic != Heuristic::kWDG) return needs("WDG");
             const std::string_view digits = tag.substr(std::string_view("pair-nodes=").size());
             int n = 0;
             const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-            if (ec != std::errc() || end != digits.data() + digits.size() || n < 1) return std::nullopt;
+            if (ec != std::errc() || end != digits.data() + digits.size() || n < 1)
+                return reject("the tag '!" + std::string(tag) + "' needs a whole number of nodes from 1");
             config.wdg_pair_node_limit = n;
-        } else if (tag == "full-id" && config.head_on) {
+        } else if (tag == "full-id") {
+            if (!config.head_on) return needs("+h");
             config.head_on_identification = HeadOnIdentification::kFull;
-        } else if (tag == "unsafe:lemma4-as-printed" && config.head_on) {
+        } else if (tag == "unsafe:lemma4-as-printed") {
+            if (!config.head_on) return needs("+h");
             config.unsafe = UnsafeSplit::kHeadOnVertexAsPrinted;
-        } else if (tag == "unsafe:no-additional-nodes" && config.head_on) {
+        } else if (tag == "unsafe:no-additional-nodes") {
+            if (!config.head_on) return needs("+h");
             config.unsafe = UnsafeSplit::kVertexWithoutAdditionalNodes;
-        } else if (tag == "unsafe:rectangle-unguarded" && config.rectangle) {
+        } else if (tag == "unsafe:rectangle-unguarded") {
+            if (!config.rectangle) return needs("+r");
             config.unsafe = UnsafeSplit::kRectangleUnguarded;
             config.rectangle_late_entrances = true;  // what the guard is about
         } else if (tag == "unsafe:dropped-constraint") {
             config.unsafe = UnsafeSplit::kDroppedConstraint;
         } else {
-            return std::nullopt;
+            return reject("unknown tag '!" + std::string(tag) +
+                          "' (tags: !no-bp, !bp, !one-order, !rect-late, !rect-cardinal, !count-conflicts, !headon-first, "
+                          "!no-pseudo, !no-feasibility, !pair-nodes=N, !full-id, !unsafe:...)");
         }
     }
-    if (!implemented(config)) return std::nullopt;
     return config;
-}
-
-bool implemented(const SolverConfig& config) {
-    (void)config;
-    return true;
 }
 
 const std::vector<std::string>& variant_names() {

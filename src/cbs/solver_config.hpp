@@ -87,13 +87,14 @@ struct SolverConfig {
     bool operator==(const SolverConfig&) const = default;
 };
 
-// Parses a variant name; nullopt with no side effects if it is not one. Accepts the
-// suffix letters in any order and the tags "!no-bp", "!bp", "!one-order", "!rect-late", "!rect-cardinal", "!count-conflicts", "!no-pseudo", "!no-feasibility", "!headon-first", "!full-id", "!unsafe:lemma4-as-printed",
-// "!unsafe:no-additional-nodes", "!unsafe:dropped-constraint".
-std::optional<SolverConfig> config_from_name(std::string_view name);
-
-// Whether this build implements every part of the configuration.
-bool implemented(const SolverConfig& config);
+// Parses a variant name (docs/solver.md): a base (CBS, ICBS, CG, DG, WDG), optionally
+// "+" and suffix letters (h, r, c, t, in any order), then tags: "!no-bp", "!bp",
+// "!one-order", "!rect-late", "!rect-cardinal", "!count-conflicts", "!headon-first",
+// "!no-pseudo", "!no-feasibility", "!pair-nodes=N", "!full-id" and the unsafe
+// reproductions "!unsafe:lemma4-as-printed", "!unsafe:no-additional-nodes",
+// "!unsafe:rectangle-unguarded", "!unsafe:dropped-constraint". nullopt if it is not a
+// variant, with the reason in *why (which part it rejected) when why is given.
+std::optional<SolverConfig> config_from_name(std::string_view name, std::string* why = nullptr);
 
 // The variant table: every safe variant that exists, in a fixed order (the CLI, the
 // benchmarks and the property tests iterate it).

@@ -523,8 +523,9 @@ int run_claim(const ClaimCliOptions& given) {
     if (opt.format.empty()) opt.format = "auto";
     const std::optional<mapfv::PlanFormat> format = mapfv::plan_format_from_string(opt.format);
     if (!format) return bad_input("--format: expected auto, json, lacam, cbsh or tracker, got '" + opt.format + "'");
-    const std::optional<SolverConfig> config = config_from_name(opt.solver);
-    if (!config || !implemented(*config)) return bad_input("--solver: unknown variant '" + opt.solver + "'");
+    std::string why;
+    const std::optional<SolverConfig> config = config_from_name(opt.solver, &why);
+    if (!config) return bad_input("--solver: unknown variant '" + opt.solver + "': " + why);
     Instance instance = read_instance(opt.map, opt.scen, opt.k, MapReadOptions{opt.blocked});
     mapfv::Plan plan;
     try {

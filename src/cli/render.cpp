@@ -80,9 +80,10 @@ Action add_render(CLI::App& app) {
             plan = read_plan_file(opt->plan, *mapfv::plan_format_from_string(opt->from),
                                   PlanIoOptions{&instance, opt->flip_up_down});
         } else {
-            const std::optional<SolverConfig> config = config_from_name(opt->solver);
+            std::string why;
+            const std::optional<SolverConfig> config = config_from_name(opt->solver, &why);
             if (!config) {
-                std::cerr << "hocbs: unknown solver '" << opt->solver << "'\n";
+                std::cerr << "hocbs: unknown solver '" << opt->solver << "': " << why << "\n";
                 return kExitBadInput;
             }
             Limits limits;

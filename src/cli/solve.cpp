@@ -136,9 +136,11 @@ Action add_solve(CLI::App& app) {
     sub->add_flag("-q,--quiet", opt->quiet, "Print nothing on stdout");
     return [opt] {
         Budget budget(opt->time_s, opt->memory_mb);
-        const std::optional<SolverConfig> config = config_from_name(opt->solver);
+        std::string why;
+        const std::optional<SolverConfig> config = config_from_name(opt->solver, &why);
         if (!config) {
-            std::cerr << "hocbs: unknown solver '" << opt->solver << "' (known: " << variant_list() << ")\n";
+            std::cerr << "hocbs: unknown solver '" << opt->solver << "': " << why << " (the table: " << variant_list()
+                      << ")\n";
             return kExitBadInput;
         }
         refuse_to_overwrite_inputs({opt->output, opt->paths, opt->certificate}, {opt->map, opt->scen});

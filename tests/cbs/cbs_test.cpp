@@ -173,6 +173,20 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+r!rect-cardinal")->name() == "WDG+r!rect-cardinal");
     CHECK_FALSE(config_from_name("WDG+r")->rectangle_cardinal_only);
     CHECK_FALSE(config_from_name("WDG!rect-cardinal"));
+    // A rejected name says which part was rejected.
+    auto why = [](const char* name) {
+        std::string reason;
+        CHECK_FALSE(config_from_name(name, &reason));
+        return reason;
+    };
+    CHECK(why("XCBS") == "the base 'XCBS' is none of CBS, ICBS, CG, DG, WDG");
+    CHECK(why("WDG+") == "nothing after '+' (the suffix letters are h, r, c, t)");
+    CHECK(why("WDG+hx") == "the suffix letter 'x' is none of h, r, c, t");
+    CHECK(why("WDG+hh") == "the suffix letter 'h' is given twice");
+    CHECK(why("CBS+h") == "CBS has no conflict classification for '+h' (use ICBS+h)");
+    CHECK(why("WDG!rect-late") == "the tag '!rect-late' needs +r");
+    CHECK(why("WDG+r!pair-nodes=0") == "the tag '!pair-nodes=0' needs a whole number of nodes from 1");
+    CHECK_THAT(why("WDG+hrct!one-order!fast"), Catch::StartsWith("unknown tag '!fast' (tags: !no-bp"));
     // Ties and bypasses count pairs of agents in conflict; a tag counts conflicts.
     CHECK(config_from_name("CBS")->count_conflict_pairs);
     CHECK_FALSE(config_from_name("WDG+hrct!count-conflicts")->count_conflict_pairs);
