@@ -21,7 +21,7 @@ add_library(hocbs_lib STATIC
   cbs/conflict.cpp
   cbs/classification.cpp
   cbs/split.cpp
-  cbs/splitting.cpp
+  cbs/split_rules.cpp
   cbs/solver_config.cpp
   cbs/search_context.cpp
   cbs/search.cpp

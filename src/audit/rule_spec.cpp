@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cbs/splitting.hpp"
+#include "cbs/split_rules.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
 #include "reasoning/head_on.hpp"

@@ -14,7 +14,7 @@
 #include "cbs/proof_log.hpp"
 #include "cbs/search_context.hpp"
 #include "core/feasibility.hpp"
-#include "cbs/splitting.hpp"
+#include "cbs/split_rules.hpp"
 #include "heuristics/heuristic.hpp"
 
 namespace hocbs {

@@ -13,8 +13,10 @@
 #include "cbs/solver_config.hpp"
 #include "cbs/stats.hpp"
 #include "core/budget.hpp"
+#include "core/distance_table.hpp"
 #include "core/instance.hpp"
 #include "core/plan.hpp"
+#include "low_level/constraint.hpp"
 
 namespace hocbs {
 
@@ -86,18 +88,11 @@ struct Result {
 
 Result solve(const Instance& instance, const SolverConfig& config, const Limits& limits = {});
 
-}  // namespace hocbs
-
-#include <vector>
-
-#include "core/distance_table.hpp"
-#include "low_level/constraint.hpp"
-
-namespace hocbs {
 // solve() with constraints imposed on the root (used by WDG's two-agent
 // sub-problems and by tests). Infeasible means: no plan satisfies them. `distances`,
 // when given, must be the instance's distance table (saves recomputing it).
 Result solve_constrained(const Instance& instance, const SolverConfig& config,
                          const Limits& limits, const std::vector<Constraint>& root_constraints,
                          const DistanceTable* distances = nullptr);
+
 }  // namespace hocbs

@@ -31,7 +31,7 @@ struct ConstraintPattern {
 enum class RuleConflict : std::uint8_t { kVertex, kEdge };
 
 // A split rule and what stands behind it (the registry: every rule the solver can
-// split with is listed by all_split_rules(), src/cbs/splitting.hpp):
+// split with is listed by all_split_rules(), src/cbs/split_rules.hpp):
 //  * `theorems`: the Coq theorems in proofs/ that prove it complete (or, for an unsafe
 //    reproduction, refute it); a test checks that each exists and is closed;
 //  * `certified`: the certificate checker (mapf-certify) knows the rule and checks the

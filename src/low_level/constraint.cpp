@@ -1,5 +1,6 @@
-// The per-agent constraint table: hash look-ups for vertex/edge/positive
-// constraints, interval lists for ranges, and the finish-time window.
+// The per-agent constraint table: sorted vectors searched by binary search for
+// vertex/edge/positive constraints, interval lists for ranges, and the finish-time
+// window.
 #include "low_level/constraint.hpp"
 
 #include <algorithm>

@@ -59,7 +59,8 @@ std::optional<Constraint> constraint_for(const Constraint& c, int agent);
 // "vertex(a3, (4,5), t=7)" and the like, for logs and test messages.
 std::string describe(const Constraint& c, const Grid& grid);
 
-// All constraints on one agent, indexed for O(1) queries by the low level and MDDs.
+// All constraints on one agent, indexed for the low level's and the MDDs' queries:
+// sorted flat vectors searched by binary search, behind a 256-bit cell filter.
 class ConstraintTable {
 public:
     ConstraintTable() = default;
@@ -98,7 +99,7 @@ private:
     }
     // A 256-bit filter of the cells that have vertex (or barrier) constraints, range
     // constraints or edge constraints out of them: most queries are for cells with
-    // none, and the filter answers those without a hash look-up.
+    // none, and the filter answers those without searching the sorted lists.
     struct CellFilter {
         std::uint64_t words[4] = {0, 0, 0, 0};
         void set(Cell v) { words[(v >> 6) & 3] |= std::uint64_t{1} << (v & 63); }
@@ -133,13 +134,11 @@ private:
     std::vector<std::pair<int, Cell>> positive_;  // (time, required cell), one per time
     std::vector<std::pair<Cell, int>> forever_;
     int last_positive_elsewhere_ = -1;
-    bool contradictory_ = false;  // positive constraints that no path can meet  // last time a positive constraint is not at the goal
+    bool contradictory_ = false;  // positive constraints that no path can meet
 };
 
-}  // namespace hocbs
-
-namespace hocbs {
 // Does the path (ending at the agent's goal, where it then stays) satisfy every
 // constraint of the table?
 bool path_satisfies(const Path& path, const ConstraintTable& table);
+
 }  // namespace hocbs

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "cbs/proof_log.hpp"
-#include "cbs/splitting.hpp"
+#include "cbs/split_rules.hpp"
 
 using namespace hocbs;
 namespace fs = std::filesystem;

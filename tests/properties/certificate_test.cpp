@@ -10,7 +10,7 @@
 #include <set>
 
 #include "audit/validation.hpp"
-#include "cbs/splitting.hpp"
+#include "cbs/split_rules.hpp"
 #include "properties/tiny.hpp"
 #include "support/certificates.hpp"
 #include "support/instances.hpp"

@@ -7,7 +7,7 @@
 
 #include "audit/lemma_check.hpp"
 #include "audit/rule_spec.hpp"
-#include "cbs/splitting.hpp"
+#include "cbs/split_rules.hpp"
 #include "io/input_error.hpp"
 #include "reasoning/head_on.hpp"
 #include "support/instances.hpp"

@@ -1,5 +1,6 @@
-// Split dispatch.
-#include "cbs/splitting.hpp"
+// The split rules: choosing the split for a conflict (make_split), and the registry of
+// every rule (all_split_rules).
+#include "cbs/split_rules.hpp"
 
 #include "reasoning/corridor.hpp"
 #include "reasoning/head_on.hpp"
