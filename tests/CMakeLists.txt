@@ -3,8 +3,16 @@ find_package(Catch2 REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(Catch)
 
-# Where the shared MovingAI benchmark data lives (tests skip with a message if absent).
-set(HOCBS_BENCHMARKS_DIR "${PROJECT_SOURCE_DIR}/../shared/benchmarks" CACHE PATH
+# Where the shared MovingAI benchmark data lives (tests that need it report SKIPPED if
+# it is absent): $HOCBS_BENCHMARKS at configure time, the one variable hocbs bench and
+# the scripts read too, else ../shared/benchmarks beside the clone. The tests get it as
+# HOCBS_BENCHMARKS in their environment (and compiled in, for running them by hand).
+if(DEFINED ENV{HOCBS_BENCHMARKS})
+  set(_benchmarks_default "$ENV{HOCBS_BENCHMARKS}")
+else()
+  set(_benchmarks_default "${PROJECT_SOURCE_DIR}/../shared/benchmarks")
+endif()
+set(HOCBS_BENCHMARKS_DIR "${_benchmarks_default}" CACHE PATH
     "MovingAI maps and scenarios (download from movingai.com/benchmarks/mapf)")
 
 add_subdirectory(validator)
@@ -49,8 +57,10 @@ function(hocbs_add_test_suite name)
   target_compile_definitions(${name} PRIVATE
     HOCBS_BENCHMARKS_DIR="${HOCBS_BENCHMARKS_DIR}"
     HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # A test that needs the benchmark data and finds none says "SKIPPED:" (a Catch
+  # warning, printed even when it passes): ctest reports it as skipped, not passed.
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900
-    ENVIRONMENT "RC_PARAMS=${HOCBS_RC_ENV}")
+    ENVIRONMENT "RC_PARAMS=${HOCBS_RC_ENV}" SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction()
 
 hocbs_add_test_suite(core_tests core/grid_test.cpp core/plan_test.cpp core/feasibility_test.cpp)

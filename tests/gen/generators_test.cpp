@@ -248,7 +248,7 @@ TEST_CASE("the default warehouse is the 31x79-w5 map of the CBS papers", "[gen]"
     CHECK(w.grid.height() == 31);
     const std::string path = std::string(HOCBS_BENCHMARKS_DIR) + "/warehouse-cbs/31x79-w5/31x79-w5.map";
     if (!std::filesystem::exists(path)) {
-        WARN("skipped the comparison: " << path << " is absent (download: see README)");
+        WARN("SKIPPED: " << path << " is absent (see docs/benchmarks.md)");
         return;
     }
     CHECK(read_map(path) == w.grid);

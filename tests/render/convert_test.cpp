@@ -172,7 +172,7 @@ TEST_CASE("lak503d plans round-trip across every pair of formats") {
     const std::string map = root + "/movingai/maps/lak503d.map";
     const std::string scen = root + "/movingai/scen-cbs2018/lak503dmap-30agents-0.scen";
     if (!std::filesystem::exists(map) || !std::filesystem::exists(scen)) {
-        WARN("skipped: " << map << " or " << scen << " not found (see docs/benchmarks.md)");
+        WARN("SKIPPED: " << map << " or " << scen << " not found (see docs/benchmarks.md)");
         return;
     }
     const Instance inst = read_instance(map, scen, 30);

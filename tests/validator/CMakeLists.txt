@@ -24,7 +24,8 @@ target_link_libraries(validator-tests PRIVATE mapfv Catch2::Catch2WithMain rapid
 target_compile_definitions(validator-tests PRIVATE MAPFV_TEST_DATA="${MAPFV_TEST_DATA}")
 catch_discover_tests(validator-tests
   TEST_PREFIX "validator."
-  PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS_DIR=${HOCBS_BENCHMARKS_DIR}" LABELS validator)
+  PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS=${HOCBS_BENCHMARKS_DIR}" LABELS validator
+             SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
 # The generator of the speed benchmark (scripts/bench-validator), also smoke-tested.
 add_executable(validator-bench-gen bench_gen.cpp)

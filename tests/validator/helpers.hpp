@@ -61,9 +61,9 @@ std::string input_error(F&& f) {
     return "no error";
 }
 
-/// HOCBS_BENCHMARKS_DIR from the environment (set by ctest), or "" if absent.
+/// HOCBS_BENCHMARKS from the environment (set by ctest), or "" if absent.
 inline std::string benchmarks_dir() {
-    const char* d = std::getenv("HOCBS_BENCHMARKS_DIR");
+    const char* d = std::getenv("HOCBS_BENCHMARKS");
     return d == nullptr ? "" : d;
 }
 

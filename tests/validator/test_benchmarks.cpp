@@ -1,4 +1,4 @@
-// Parsing the shared MovingAI benchmark files (HOCBS_BENCHMARKS_DIR); skipped with a
+// Parsing the shared MovingAI benchmark files ($HOCBS_BENCHMARKS); skipped with a
 // message when they are absent.
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -12,7 +12,7 @@ namespace {
 bool have_benchmarks() {
     const std::string d = vtest::benchmarks_dir();
     if (d.empty() || !fs::is_directory(fs::path(d) / "movingai" / "maps")) {
-        WARN("skipped: no MovingAI benchmarks at HOCBS_BENCHMARKS_DIR='" + d + "'");
+        WARN("SKIPPED: no MovingAI benchmarks at HOCBS_BENCHMARKS='" + d + "'");
         return false;
     }
     return true;
