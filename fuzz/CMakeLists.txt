@@ -46,7 +46,7 @@ if(HOCBS_BUILD_TESTS AND BUILD_TESTING)
     add_test(NAME fuzz_replay.${h}
              COMMAND replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h}
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h})
-    set_tests_properties(fuzz_replay.${h} PROPERTIES TIMEOUT 600)
+    set_tests_properties(fuzz_replay.${h} PROPERTIES TIMEOUT 600 LABELS fuzz-replay)
   endforeach()
 endif()
 

@@ -15,6 +15,25 @@ endif()
 set(HOCBS_BENCHMARKS_DIR "${_benchmarks_default}" CACHE PATH
     "MovingAI maps and scenarios (download from movingai.com/benchmarks/mapf)")
 
+# Labels of the tests that run a program (ctest -L; docs/testing.md): "cli" for every
+# add_test of the calling folder (the Catch suites label themselves "unit" or
+# "property"), and "slow" for those named (scripts/test --fast leaves them out).
+# Called at the end of each folder's CMakeLists.txt.
+function(hocbs_label_cli_tests)
+  cmake_parse_arguments(L "" "" "SLOW" ${ARGN})
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS _tests)
+    # (A name with a ';' would come apart in the list: test names avoid it.)
+    if(NOT TEST "${t}")
+      message(FATAL_ERROR "hocbs_label_cli_tests: no test '${t}' (a ';' in a test name?)")
+    endif()
+    set_property(TEST "${t}" APPEND PROPERTY LABELS cli)
+  endforeach()
+  foreach(t IN LISTS L_SLOW)
+    set_property(TEST "${t}" APPEND PROPERTY LABELS slow)
+  endforeach()
+endfunction()
+
 add_subdirectory(validator)
 
 # RapidCheck cases per property in ctest (sized for the 2-core CI budget); configure
@@ -59,8 +78,14 @@ function(hocbs_add_test_suite name)
     HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # A test that needs the benchmark data and finds none says "SKIPPED:" (a Catch
   # warning, printed even when it passes): ctest reports it as skipped, not passed.
+  # Labels (docs/testing.md): the property suite is "property", the rest "unit".
+  if(name STREQUAL "property_tests")
+    set(_label property)
+  else()
+    set(_label unit)
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900
-    ENVIRONMENT "RC_PARAMS=${HOCBS_RC_ENV}" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+    ENVIRONMENT "RC_PARAMS=${HOCBS_RC_ENV}" SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS ${_label})
 endfunction()
 
 hocbs_add_test_suite(core_tests core/grid_test.cpp core/plan_test.cpp core/feasibility_test.cpp)
@@ -108,3 +133,5 @@ add_subdirectory(bench)
 # hocbs audit solver|crosscheck|claim: the C++ API and the command line.
 add_subdirectory(audit)
 add_subdirectory(render)
+
+hocbs_label_cli_tests()

@@ -208,3 +208,5 @@ foreach(kind "random --width 10 --height 10 --obstacles 0.2" "empty --width 7 --
             --agents 4 --seeds 1..25 --expect any -q
     STDOUT "CLEAN: 25 seeds: 25 clean")
 endforeach()
+
+hocbs_label_cli_tests()

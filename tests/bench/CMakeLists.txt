@@ -48,3 +48,8 @@ hocbs_cli_test("bench run-one prints a validated CSV row" 0
 hocbs_cli_test("bench with a malformed suite exits 2 naming the file and line" 2
   COMMAND $<TARGET_FILE:hocbs> bench ${PROJECT_SOURCE_DIR}/tests/bench/data/bad-suite.json -o x.csv
   STDERR "^hocbs: [^\n]*bad-suite.json:4: invalid JSON: ")
+
+hocbs_label_cli_tests(SLOW
+  "bench: --cbsh2rtc runs it side by side, validates its plans and compares (a stand-in)"
+  "bench: the job list runs under GNU parallel and merges to the same results"
+)

@@ -50,3 +50,12 @@ foreach(group ${HOCBS_HOSTILE_GROUPS})
     hocbs_hostile_test("${group}" ${group})
   endif()
 endforeach()
+
+hocbs_label_cli_tests(SLOW
+  "hostile: limits"
+  "hostile: faults"
+  "hostile: numbers (1/4)"
+  "hostile: numbers (2/4)"
+  "hostile: numbers (3/4)"
+  "hostile: numbers (4/4)"
+)

@@ -23,7 +23,7 @@ endfunction()
 set(H $<TARGET_FILE:hocbs>)
 set(CP -m ${RENDER_INST}/corridor-pocket.map -a ${RENDER_INST}/corridor-pocket.scen)
 
-hocbs_render_cli_steps("render: static, at a time, animated; well-formed XML, one path per agent" render)
+hocbs_render_cli_steps("render: static, at a time, animated: well-formed XML, one path per agent" render)
 hocbs_render_cli_steps("convert: json, lacam, cbsh, tracker and back give the same plan" convert-chain)
 hocbs_render_cli_steps("render and convert never overwrite an input file" no-overwrite)
 
@@ -98,3 +98,5 @@ hocbs_render_cli_test("convert of a valid plan says nothing on stderr" 0
   COMMAND ${H} convert ${RENDER_DATA}/corridor-pocket.cbsh.txt --to json ${CP} -k 2 --check
   STDOUT "\"paths\"" STDERR "^$")
 hocbs_render_cli_steps("convert --check -o leaves no file for an invalid plan" convert-check)
+
+hocbs_label_cli_tests()

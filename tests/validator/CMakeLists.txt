@@ -24,7 +24,7 @@ target_link_libraries(validator-tests PRIVATE mapfv Catch2::Catch2WithMain rapid
 target_compile_definitions(validator-tests PRIVATE MAPFV_TEST_DATA="${MAPFV_TEST_DATA}")
 catch_discover_tests(validator-tests
   TEST_PREFIX "validator."
-  PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS=${HOCBS_BENCHMARKS_DIR}" LABELS validator
+  PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS=${HOCBS_BENCHMARKS_DIR}" LABELS unit
              SKIP_REGULAR_EXPRESSION "SKIPPED:")
 
 # The generator of the speed benchmark (scripts/bench-validator), also smoke-tested.
@@ -77,3 +77,5 @@ foreach(bad include link)
 endforeach()
 set_tests_properties(validator.independence validator.independence.detects_include
   validator.independence.detects_link PROPERTIES LABELS validator)
+
+hocbs_label_cli_tests()
