@@ -82,7 +82,14 @@ TEST_CASE("cbs: limits end the search with a lower bound, never a wrong plan") {
     CHECK(r.status == SolveStatus::kNodeLimit);
     CHECK(r.plan.empty());
     CHECK(r.lower_bound >= 48);  // the sum of distances
-    CHECK(r.lower_bound <= 62);
+    // Never above the optimum. Six agents are beyond the validator's exhaustive oracle;
+    // the optimum here is the default variant's, its plan checked by the validator
+    // (62; CBS without a node limit agrees).
+    const Result best = solve_checked(inst, default_variant(), {});
+    REQUIRE(best.status == SolveStatus::kOptimal);
+    CHECK(best.soc == 62);
+    CHECK(solve_checked(inst, "CBS", {}).soc == best.soc);
+    CHECK(r.lower_bound <= best.soc);
     limits = {};
     limits.time_s = 0;
     CHECK(solve_checked(inst, "CBS", limits).status == SolveStatus::kTimeout);

@@ -118,6 +118,8 @@ TEST_CASE("heuristics: CG, DG and WDG are admissible at the root (vs the oracle)
 TEST_CASE("heuristics: a head-on corridor meeting has h >= 1 under CG and WDG") {
     const Instance inst = test::bundled("corridor-pocket", 2);
     const DistanceTable distances(inst);
+    const mapfv::OracleResult oracle = mapfv::solve_optimal(to_mapfv(inst));
+    REQUIRE(oracle.status == mapfv::OracleStatus::optimal);
     for (const char* name : {"CG", "DG", "WDG"}) {
         const SolverConfig config = *config_from_name(name);
         Limits limits;
@@ -128,8 +130,8 @@ TEST_CASE("heuristics: a head-on corridor meeting has h >= 1 under CG and WDG") 
         const int value = h.compute(ctx, *root);
         INFO(name);
         CHECK(value >= 1);
-        CHECK(root->g + value <= 15);  // the optimum
-        if (std::string(name) == "WDG") CHECK(value == 3);  // the pair's optimum is exact
+        CHECK(root->g + value <= oracle.soc);  // admissible (the oracle's optimum)
+        if (std::string(name) == "WDG") CHECK(root->g + value == oracle.soc);  // two agents: the pair's optimum is exact
     }
 }
 

@@ -3,6 +3,9 @@
 // infeasible (completeness on tiny instances, with a node limit large enough to
 // matter); every returned plan passes the independent validator with the reported
 // SOC and makespan; runs are deterministic; and the unsafe reproductions are caught.
+#include <map>
+#include <memory>
+
 #include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
@@ -49,7 +52,8 @@ std::vector<std::string> variants_under_test() {
 // With `strict`, reaching a limit on a solvable instance is a failure
 // (completeness); otherwise it is allowed when the reported lower bound is sound.
 std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle,
-                         const std::string& variant, long long node_limit = 20000, bool strict = true) {
+                         const std::string& variant, long long node_limit = 20000, bool strict = true,
+                         bool* solved = nullptr) {
     const auto config = config_from_name(variant);
     if (!config) return "unknown variant " + variant;
     Limits limits;
@@ -59,6 +63,7 @@ std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle
     limits.time_s = strict ? 60 : 3;
     limits.node_limit = oracle.status == mapfv::OracleStatus::optimal ? node_limit : 100;
     const Result r = solve(inst, *config, limits);
+    if (solved) *solved = r.status == SolveStatus::kOptimal;
     if (oracle.status == mapfv::OracleStatus::infeasible) {
         if (r.status == SolveStatus::kOptimal) return variant + " returned a plan for an infeasible instance";
         return "";
@@ -83,10 +88,16 @@ mapfv::OracleResult oracle_of(const Instance& inst) {
     return mapfv::solve_optimal(to_mapfv(inst), options);
 }
 
-// The optimality property for a set of variants, as a callable for rc::check.
+// Per variant: solvable instances tried, and how many it solved (where a stop at the
+// limit is allowed, a variant that always gave up would pass every case).
+using SolvedCounts = std::map<std::string, std::pair<int, int>>;
+
+// The optimality property for a set of variants, as a callable for rc::check; with
+// `counts`, the solved fractions are recorded there.
 auto optimality_property(std::vector<std::string> variants, rc::Gen<test::TinyInstance> gen,
-                         long long node_limit = 20000, bool strict = true) {
-    return [variants, gen, node_limit, strict] {
+                         long long node_limit = 20000, bool strict = true,
+                         std::shared_ptr<SolvedCounts> counts = nullptr) {
+    return [variants, gen, node_limit, strict, counts] {
         const test::TinyInstance t = *gen;
         const mapfv::OracleResult oracle = oracle_of(t.instance);
         RC_PRE(oracle.status == mapfv::OracleStatus::optimal ||
@@ -108,15 +119,37 @@ auto optimality_property(std::vector<std::string> variants, rc::Gen<test::TinyIn
             // Plain CBS (no conflict prioritisation) needs exponentially many nodes on
             // corridors; it must be right when it answers, and sound when it stops.
             const bool plain = !config_from_name(v)->prioritize_conflicts;
+            bool solved = false;
             const std::string problem =
                 disagreement(t.instance, oracle, v,
                              plain ? std::min(node_limit, 3000LL) : within_gap ? node_limit : std::min(node_limit, 2000LL),
-                             strict && !plain && within_gap);
+                             strict && !plain && within_gap, &solved);
             RC_ASSERT(problem == "");
+            if (counts && oracle.status == mapfv::OracleStatus::optimal) {
+                auto& [tried, done] = (*counts)[v];
+                ++tried;
+                done += solved ? 1 : 0;
+            }
         }
     };
 }
 
+
+// Prints each variant's solved fraction and requires at least `min_fraction` of the
+// solvable cases for the variants with conflict prioritisation (plain CBS: half of it).
+// Measured: 95-100 % for every variant on both generators (60 cases, about 25 and 50
+// solvable); 75 % keeps a chance failure below 1e-4 with 25 cases and still fails a
+// variant that gives up on one case in four.
+void require_solved_fractions(const SolvedCounts& counts, double min_fraction) {
+    for (const auto& [variant, c] : counts) {
+        const auto& [tried, done] = c;
+        const double fraction = tried == 0 ? 1.0 : static_cast<double>(done) / tried;
+        const bool plain = !config_from_name(variant)->prioritize_conflicts;
+        INFO(variant << ": solved " << done << " of " << tried << " solvable cases");
+        WARN(variant << ": solved " << done << " of " << tried);
+        CHECK(fraction >= (plain ? min_fraction / 2 : min_fraction));
+    }
+}
 
 }  // namespace
 
@@ -145,20 +178,26 @@ std::vector<std::string> half_of_the_variants(int which) {
 }  // namespace
 
 TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle), first half") {
+    auto counts = std::make_shared<SolvedCounts>();
     rc::prop("corridors with side pockets",
-             optimality_property(half_of_the_variants(0), test::corridor_with_pockets(), 2000, false));
+             optimality_property(half_of_the_variants(0), test::corridor_with_pockets(), 2000, false, counts));
+    require_solved_fractions(*counts, 0.75);
 }
 
 TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle), second half") {
+    auto counts = std::make_shared<SolvedCounts>();
     rc::prop("corridors with side pockets",
-             optimality_property(half_of_the_variants(1), test::corridor_with_pockets(), 2000, false));
+             optimality_property(half_of_the_variants(1), test::corridor_with_pockets(), 2000, false, counts));
+    require_solved_fractions(*counts, 0.75);
 }
 
 // With 4-5 agents a variant may stop at the node limit with a sound lower bound; every
 // answer it gives must be optimal and valid.
 TEST_CASE("properties: every variant is optimal on tiny grids with up to 5 agents (vs the oracle)") {
+    auto counts = std::make_shared<SolvedCounts>();
     rc::prop("random grids 1x2..6x6, 1-5 agents",
-             optimality_property(variants_under_test(), test::tiny_instance(5), 2000, false));
+             optimality_property(variants_under_test(), test::tiny_instance(5), 2000, false, counts));
+    require_solved_fractions(*counts, 0.75);
 }
 
 TEST_CASE("properties: same instance, config and seed give the same plan and counts") {
