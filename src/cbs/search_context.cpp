@@ -223,9 +223,16 @@ const Mdd& SearchContext::mdd(CTNode& node, int agent) {
         std::string key = constraint_signature(node, agent);
         for (int x : {instance_.starts[agent], instance_.goals[agent], cost})
             key.append(reinterpret_cast<const char*>(&x), sizeof x);
-        SearchCaches& cache = caches();
-        if (auto it = cache.mdds.find(key); it != cache.mdds.end()) {
-            node.mdds[agent] = it->second;
+        // A sub-search looks in its caller's cache too, but keeps the MDDs it builds to
+        // itself (freed with it): the caller's cache holds the caller's MDDs only.
+        SearchCaches& cache = own_caches_;
+        const SearchCaches* shared = limits_.caches;
+        auto found = cache.mdds.find(key);
+        if (found == cache.mdds.end() && shared) {
+            if (auto it = shared->mdds.find(key); it != shared->mdds.end()) found = cache.mdds.emplace(key, it->second).first;
+        }
+        if (found != cache.mdds.end()) {
+            node.mdds[agent] = found->second;
             ++stats_.mdd_cache_hits;
         } else {
             const ConstraintTable table = table_for(node, agent);

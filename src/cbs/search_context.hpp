@@ -21,9 +21,10 @@
 namespace hocbs {
 
 // What a search caches by cells and constraints rather than by agent numbers, so that
-// its sub-searches (WDG's pair searches, agents renumbered) can share it: MDDs by start,
-// goal, cost and constraint signature, and the low level's deadlines by goal and
-// blocked cells. Each is bounded (it starts over when full).
+// its sub-searches (WDG's pair searches, agents renumbered) can use it: MDDs by start,
+// goal, cost and constraint signature (a sub-search looks them up, and keeps those it
+// builds to itself), and the low level's deadlines by goal and blocked cells (shared).
+// Each is bounded (it starts over when full).
 struct SearchCaches {
     std::unordered_map<std::string, std::vector<int>> deadlines;  // see SearchContext::plan()
     std::unordered_map<std::string, MddPtr> mdds;

@@ -152,7 +152,7 @@ const std::vector<std::string>& variant_names() {
 }
 
 // The best measured on the movingai-100 suite (docs/RESULTS.md: 88 of 100 with
-// WDG+rct at 4b8ce86, WDG 79, WDG+r 78; 92 at 97a49f2, side by side with CBSH2-RTC's 87).
+// WDG+rct at 4b8ce86, WDG 79, WDG+r 78; 93 at 7c1dd58, side by side with CBSH2-RTC's 87).
 std::string default_variant() { return "WDG+hrct"; }
 
 }  // namespace hocbs
