@@ -23,6 +23,7 @@
 #include <mapfv/input_error.hpp>
 #include <mapfv/plan.hpp>
 
+#include "audit/process.hpp"
 #include "audit/validation.hpp"
 #include "bench/runner.hpp"
 #include "core/child_processes.hpp"
@@ -51,27 +52,6 @@ std::string trim(std::string s) {
     return s.substr(i);
 }
 
-std::string read_all(const fs::path& file, std::size_t limit) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return "";
-    std::string out(limit, '\0');
-    in.read(out.data(), static_cast<std::streamsize>(limit));
-    out.resize(static_cast<std::size_t>(in.gcount()));
-    return out;
-}
-
-// The last `n` non-empty lines of text, joined by " | ".
-std::string last_lines(const std::string& text, int n) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        if (!trim(line).empty()) lines.push_back(trim(line));
-    std::string out;
-    for (std::size_t i = lines.size() > static_cast<std::size_t>(n) ? lines.size() - n : 0; i < lines.size(); ++i)
-        out += (out.empty() ? "" : " | ") + lines[i];
-    return out.size() > 600 ? out.substr(out.size() - 600) : out;
-}
-
 std::string format_seconds(double s) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", s);
@@ -92,14 +72,7 @@ std::vector<std::string> cbsh2rtc_argv(const Job& job, const std::string& csv_fi
 
 RunRecord cbsh2rtc_record(const Job& job, const std::string& csv, const std::string& csv_name,
                           const std::string& paths, const std::string& paths_name) {
-    RunRecord r;
-    r.suite = job.suite;
-    r.map = job.map_name;
-    r.scen = job.scen;
-    r.instance = job.instance;
-    r.k = job.k;
-    r.solver = job.solver;
-    r.time_limit_s = job.time_limit_s;
+    RunRecord r = base_record(job);
     std::istringstream in(csv);
     std::string header, line, last;
     int line_no = 0, last_no = 0;
@@ -170,9 +143,7 @@ RunRecord run_external(const Job& job) {
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
 
-    RunRecord r;
-    r.suite = job.suite, r.map = job.map_name, r.scen = job.scen, r.instance = job.instance, r.k = job.k;
-    r.solver = job.solver, r.time_limit_s = job.time_limit_s;
+    RunRecord r = base_record(job);
     const auto started = std::chrono::steady_clock::now();
     std::fflush(nullptr);
     const pid_t parent = ::getpid();
@@ -211,7 +182,6 @@ RunRecord run_external(const Job& job) {
     ::kill(-pid, SIGKILL);  // leftovers of its group
     children::remove(-pid);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const std::string output = read_all(out, 1 << 20);
     try {
         if (killed) {
             r.status = "timeout";
@@ -221,13 +191,13 @@ RunRecord run_external(const Job& job) {
             r.status = "crashed";
             r.runtime_s = wall;
             r.reason = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
-                       strsignal(WTERMSIG(status)) + "): " + last_lines(output, 3);
+                       strsignal(WTERMSIG(status)) + "): " + audit::tail_lines(out, 3);
         } else if (!fs::exists(csv)) {
             r.status = "error";
             r.runtime_s = wall;
-            r.reason = "exit status " + std::to_string(WEXITSTATUS(status)) + ", no results file: " + last_lines(output, 3);
+            r.reason = "exit status " + std::to_string(WEXITSTATUS(status)) + ", no results file: " + audit::tail_lines(out, 3);
         } else {
-            r = cbsh2rtc_record(job, read_all(csv, 1 << 20), csv, read_all(paths, std::size_t{1} << 30), paths);
+            r = cbsh2rtc_record(job, audit::read_small_file(csv), csv, audit::read_small_file(paths, std::size_t{1} << 30), paths);
         }
     } catch (const InputError& e) {
         r.status = "error";
@@ -237,7 +207,6 @@ RunRecord run_external(const Job& job) {
         r.reason = e.what();
     }
     r.peak_memory_bytes = static_cast<long long>(usage.ru_maxrss) * 1024;
-    r.host = host_name();
     std::error_code ec;
     fs::remove_all(dir, ec);
     return r;

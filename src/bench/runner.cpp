@@ -42,18 +42,6 @@ std::string hms(double s) {
     return buf;
 }
 
-RunRecord base_record(const Job& job) {
-    RunRecord r;
-    r.suite = job.suite;
-    r.map = job.map_name;
-    r.scen = job.scen;
-    r.instance = job.instance;
-    r.k = job.k;
-    r.solver = job.solver;
-    r.time_limit_s = job.time_limit_s;
-    r.host = host_name();
-    return r;
-}
 
 struct Running {
     Job job;
@@ -81,6 +69,19 @@ std::string host_name() {
     char buf[256] = {};
     if (::gethostname(buf, sizeof buf - 1) != 0) return "";
     return buf;
+}
+
+RunRecord base_record(const Job& job) {
+    RunRecord r;
+    r.suite = job.suite;
+    r.map = job.map_name;
+    r.scen = job.scen;
+    r.instance = job.instance;
+    r.k = job.k;
+    r.solver = job.solver;
+    r.time_limit_s = job.time_limit_s;
+    r.host = host_name();
+    return r;
 }
 
 RunRecord run_job(const Job& job, bool exiting) {

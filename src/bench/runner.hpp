@@ -47,4 +47,8 @@ void run_jobs(const std::vector<Job>& jobs, const RunOptions& options);
 // This machine's host name (for the records' host column).
 std::string host_name();
 
+// A result row with the job's identity (suite, map, scen, instance, k, solver, time
+// limit) and this host filled in, the outcome still to be set.
+RunRecord base_record(const Job& job);
+
 }  // namespace hocbs::bench
