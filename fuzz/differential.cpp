@@ -25,7 +25,7 @@
 
 #include "audit/validation.hpp"
 #include "cbs/search.hpp"
-#include "cbs/solver_config.hpp"
+#include "ct/solver_config.hpp"
 #include "core/distance_table.hpp"
 #include "core/feasibility.hpp"
 #include "fuzz_support.hpp"

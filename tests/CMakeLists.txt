@@ -72,7 +72,7 @@ message(STATUS "RapidCheck under ctest: RC_PARAMS=\"${HOCBS_RC_ENV}\"${_rc_seed_
 # Solver-side suites: one executable per area, each test a ctest entry.
 function(hocbs_add_test_suite name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hocbs::hocbs Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
+  target_link_libraries(${name} PRIVATE hocbs_tools Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
   target_compile_definitions(${name} PRIVATE
     HOCBS_BENCHMARKS_DIR="${HOCBS_BENCHMARKS_DIR}"
     HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -92,7 +92,7 @@ hocbs_add_test_suite(core_tests core/grid_test.cpp core/plan_test.cpp core/feasi
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The timing program of scripts/bench-feasibility (a benchmark, not a test).
 add_executable(feasibility-bench core/feasibility_bench.cpp)
-target_link_libraries(feasibility-bench PRIVATE hocbs::hocbs)
+target_link_libraries(feasibility-bench PRIVATE hocbs::gen)
 # Its own binary: it replaces the global operator new with one that can be made to fail.
 hocbs_add_test_suite(alloc_tests core/alloc_failure_test.cpp)
 hocbs_add_test_suite(io_tests io/movingai_test.cpp io/malformed_test.cpp io/benchmarks_test.cpp
@@ -133,5 +133,6 @@ add_subdirectory(bench)
 # hocbs audit solver|crosscheck|claim: the C++ API and the command line.
 add_subdirectory(audit)
 add_subdirectory(render)
+add_subdirectory(layers)
 
 hocbs_label_cli_tests()

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "audit/validation.hpp"
-#include "cbs/proof_log.hpp"
+#include "ct/proof_log.hpp"
 #include "audit/process.hpp"
 
 namespace hocbs::audit {

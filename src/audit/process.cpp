@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/child_processes.hpp"
+#include "process/child_processes.hpp"
 
 namespace hocbs::audit {
 

@@ -1,6 +1,6 @@
 // Running other programs for the audits (`audit solver`, `audit generator`): a shell
 // command in a process group of its own, with a deadline, its output to files, stopped
-// with hocbs (core/child_processes.hpp); and the small file helpers those audits share.
+// with hocbs (process/child_processes.hpp); and the small file helpers those audits share.
 #pragma once
 
 #include <cstddef>

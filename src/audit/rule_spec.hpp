@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "cbs/split.hpp"
+#include "ct/split.hpp"
 
 namespace hocbs {
 

@@ -26,7 +26,7 @@
 #include "audit/process.hpp"
 #include "audit/validation.hpp"
 #include "bench/runner.hpp"
-#include "core/child_processes.hpp"
+#include "process/child_processes.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
 

@@ -17,8 +17,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cbs/solver_config.hpp"
-#include "core/child_processes.hpp"
+#include "ct/solver_config.hpp"
+#include "process/child_processes.hpp"
 #include "io/input_error.hpp"
 #include "io/output_files.hpp"
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bench/suite.hpp"
-#include "cbs/conflict.hpp"
+#include "core/conflict.hpp"
 
 namespace hocbs::bench {
 

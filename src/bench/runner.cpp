@@ -18,9 +18,9 @@
 
 #include "audit/validation.hpp"
 #include "bench/external.hpp"
-#include "cbs/proof_log.hpp"
+#include "ct/proof_log.hpp"
 #include "cbs/search.hpp"
-#include "core/child_processes.hpp"
+#include "process/child_processes.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
 #include "io/output_files.hpp"

@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "bench/external.hpp"
-#include "cbs/solver_config.hpp"
+#include "ct/solver_config.hpp"
 #include "gen/generators.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"

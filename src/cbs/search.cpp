@@ -11,24 +11,14 @@
 #include <queue>
 #include <tuple>
 
-#include "cbs/proof_log.hpp"
-#include "cbs/search_context.hpp"
-#include "core/feasibility.hpp"
+#include "cbs/classify.hpp"
 #include "cbs/split_rules.hpp"
+#include "ct/proof_log.hpp"
+#include "ct/search_context.hpp"
+#include "core/feasibility.hpp"
 #include "heuristics/heuristic.hpp"
 
 namespace hocbs {
-
-const char* to_string(SolveStatus s) {
-    switch (s) {
-        case SolveStatus::kOptimal: return "optimal";
-        case SolveStatus::kTimeout: return "timeout";
-        case SolveStatus::kNodeLimit: return "node_limit";
-        case SolveStatus::kMemoryLimit: return "memory_limit";
-        case SolveStatus::kInfeasible: return "infeasible";
-    }
-    return "?";
-}
 
 namespace {
 
@@ -133,7 +123,8 @@ public:
     // solve that owns the budget does; a sub-search's bound is about two agents).
     HighLevel(const Instance& instance, const DistanceTable& distances, const SolverConfig& config,
               const Limits& limits, Result& result, bool publish)
-        : ctx_(instance, distances, config, limits, result.stats), result_(result), publish_(publish) {}
+        : ctx_(instance, distances, config, limits, result.stats), heuristic_(&solve_constrained),
+          result_(result), publish_(publish) {}
 
     // Runs the search; a limit reached inside (the budget) ends it with timeout or
     // memory_limit, unless the search is a sub-search (Limits::within_search), which
@@ -169,6 +160,7 @@ private:
 };
 
 int HighLevel::compute_h(CTNode& node) {
+    if (ctx_.config().heuristic != Heuristic::kNone) classify_conflicts(ctx_, node);
     if (!ctx_.limits().proof) return heuristic_.compute(ctx_, node);
     std::vector<HeuristicEdge> edges;
     const int h = heuristic_.compute(ctx_, node, &edges);
@@ -259,7 +251,7 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
 }
 
 const Conflict& HighLevel::choose_conflict(CTNode& node) {
-    ctx_.classify(node);
+    classify_conflicts(ctx_, node);
     const bool prioritize = ctx_.config().prioritize_conflicts;
     const std::uint64_t seed = ctx_.limits().seed;
     auto tie_key = [seed](const Conflict& c) {

@@ -4,87 +4,17 @@
 // solve(instance, config, limits) -> Result.
 #pragma once
 
-#include <cstdint>
-#include <functional>
-#include <limits>
-#include <string>
 #include <vector>
 
-#include "cbs/solver_config.hpp"
-#include "cbs/stats.hpp"
-#include "core/budget.hpp"
+#include "core/result.hpp"
+#include "ct/limits.hpp"
+#include "ct/solver_config.hpp"
 #include "core/distance_table.hpp"
 #include "core/instance.hpp"
 #include "core/plan.hpp"
 #include "low_level/constraint.hpp"
 
 namespace hocbs {
-
-enum class SolveStatus : std::uint8_t { kOptimal, kTimeout, kNodeLimit, kMemoryLimit, kInfeasible };
-const char* to_string(SolveStatus s);
-
-struct CTNode;
-struct Conflict;
-struct Split;
-class ProofLog;
-struct SearchCaches;  // cbs/search_context.hpp
-// Called for every split the high level makes (node, the conflict chosen, the children's
-// constraints) before the children are generated: lets audits check each split.
-using SplitObserver = std::function<void(const CTNode&, const Conflict&, const Split&)>;
-
-struct Limits {
-    // Wall-clock seconds and resident memory (MB) for the whole solve, every phase
-    // included (docs/input.md: a limit stops within 10 % + 0.2 s, memory within the
-    // limit plus the slack documented there). Used only when `budget` is null.
-    double time_s = 60;
-    long long node_limit = std::numeric_limits<long long>::max();  // CT nodes expanded
-    long long memory_mb = 8192;
-    // The caller's budget (its clock may have started before the solve, e.g. when the
-    // input was read): when given, time_s and memory_mb are ignored. It is shared with
-    // every sub-search, and the solve raises its lower bound as it proves more (for a
-    // watchdog). The budget must outlive the solve.
-    Budget* budget = nullptr;
-    // Set by a search for its sub-searches (WDG's pair searches): a limit reached
-    // inside throws LimitReached on to the caller, whose search it ends too, instead of
-    // returning a result; the sub-search does not touch the budget's lower bound.
-    bool within_search = false;
-    // Proof logging (docs/certificates.md): when given, the search records its tree in
-    // the log (tree 0 for a solve not within a search, a new tree for a sub-search),
-    // with `proof_agents` mapping its agents to the logged instance's (empty: the same).
-    ProofLog* proof = nullptr;
-    std::vector<int> proof_agents;
-    // Set by a search for its sub-searches (on the same grid): its caches of MDDs and
-    // of the low level's deadlines, keyed by cells and constraints (not by agent
-    // numbers), shared instead of each pair search building them again.
-    SearchCaches* caches = nullptr;
-    // For a process that exits right after the solve (hocbs solve, a bench run): the
-    // search's memory is not freed but left to the exit, which saves its teardown
-    // (0.2 s after a 1 s search; freeing a big tree can take seconds) so that the
-    // result is written within the time limit. Never set it in a long-lived process.
-    bool leave_memory_to_exit = false;
-    // Fault injection (tests): Budget::inject_allocation_failure on the solve's own
-    // budget (0: none).
-    std::uint64_t inject_allocation_failure = 0;
-    std::uint64_t seed = 0;      // 0: deterministic first-found tie-breaking among equal conflicts
-    SplitObserver on_split;      // optional; not passed on to WDG's sub-searches
-    // Self-check (tests): every conflict classification kept from a parent is
-    // classified afresh and compared; mismatches are counted in
-    // Stats::kept_class_mismatches. Costs a classification per kept conflict.
-    bool check_kept_classes = false;
-};
-
-struct Result {
-    SolveStatus status = SolveStatus::kTimeout;
-    std::string solver;      // the variant name (with its unsafe tag, if any)
-    Plan plan;               // when optimal
-    long long soc = -1;      // when optimal
-    int makespan = -1;       // when optimal
-    long long lower_bound = 0;  // the best proven lower bound on the optimal SOC
-    double runtime_s = 0;
-    std::string reason;      // for infeasible: why
-    Stats stats;
-    int proof_tree = -1;     // with Limits::proof: the tree this search logged (-1: none)
-};
 
 Result solve(const Instance& instance, const SolverConfig& config, const Limits& limits = {});
 

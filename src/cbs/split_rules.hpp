@@ -2,9 +2,9 @@
 // split of a reasoning module that claims the conflict (head-on, rectangle, ...).
 #pragma once
 
-#include "cbs/ct_node.hpp"
-#include "cbs/search_context.hpp"
-#include "cbs/split.hpp"
+#include "ct/ct_node.hpp"
+#include "ct/search_context.hpp"
+#include "ct/split.hpp"
 
 namespace hocbs {
 

@@ -26,7 +26,7 @@
 #include "audit/campaign.hpp"
 #include "audit/solver_audit.hpp"
 #include "audit/validation.hpp"
-#include "cbs/proof_log.hpp"
+#include "ct/proof_log.hpp"
 #include "cli/commands.hpp"
 #include "io/output_files.hpp"
 #include "cli/numbers.hpp"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "core/child_processes.hpp"
+#include "process/child_processes.hpp"
 #include "io/input_error.hpp"
 
 int main(int argc, char** argv) {

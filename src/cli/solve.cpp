@@ -9,13 +9,14 @@
 
 #include <sys/stat.h>
 
-#include "cbs/proof_log.hpp"
+#include "ct/proof_log.hpp"
 #include "cli/commands.hpp"
 #include "io/output_files.hpp"
 #include "cli/numbers.hpp"
 #include "cli/watchdog.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
+#include "cbs/search.hpp"
 #include "io/plan_writers.hpp"
 
 namespace hocbs::cli {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
 
 #include "heuristics/vertex_cover.hpp"
 
@@ -93,7 +94,7 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     }
     limits.check_kept_classes = ctx.limits().check_kept_classes;
     const DistanceTable distances = ctx.distances().select({a1, a2});
-    const Result r = solve_constrained(pair, sub, limits, constraints, &distances);
+    const Result r = solve_pair_(pair, sub, limits, constraints, &distances);
     ctx.stats().kept_class_mismatches += r.stats.kept_class_mismatches;
     // An optimal pair cost, or (limit reached) a lower bound on it: admissible either way.
     // The sub-problem's lower bound is at least c1 + c2 + 1 here (the agents are
@@ -114,7 +115,7 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
 int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node, std::vector<HeuristicEdge>* why) {
     const Heuristic kind = ctx.config().heuristic;
     if (kind == Heuristic::kNone) return 0;
-    ctx.classify(node);
+    if (!node.classified) throw std::logic_error("HeuristicCalculator::compute: the node's conflicts are not classified");
     PhaseTimer timer(ctx.stats().time_heuristic_s);
     const int k = ctx.num_agents();
     // Pairs of agents in conflict; for each, whether some conflict is cardinal.

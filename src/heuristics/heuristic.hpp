@@ -9,9 +9,10 @@
 #include <string>
 #include <unordered_map>
 
-#include "cbs/ct_node.hpp"
-#include "cbs/proof_log.hpp"
-#include "cbs/search_context.hpp"
+#include "core/result.hpp"
+#include "ct/ct_node.hpp"
+#include "ct/proof_log.hpp"
+#include "ct/search_context.hpp"
 
 namespace hocbs {
 
@@ -20,10 +21,19 @@ namespace hocbs {
 // conflicts raises the sum of their costs by at least one.
 bool mdds_compatible(const Mdd& mdd1, const Mdd& mdd2);
 
+// How WDG solves a two-agent sub-problem: the search itself (solve_constrained of
+// cbs/search.hpp), handed down by the search so that this layer does not call up.
+using PairSolver = Result (*)(const Instance& instance, const SolverConfig& config,
+                              const Limits& limits, const std::vector<Constraint>& root_constraints,
+                              const DistanceTable* distances);
+
 class HeuristicCalculator {
 public:
-    // The node's h-value under ctx.config().heuristic (0 for kNone). Classifies the
-    // node's conflicts first. With `why`, also the edges of the graph whose minimum
+    explicit HeuristicCalculator(PairSolver solve_pair) : solve_pair_(solve_pair) {}
+
+    // The node's h-value under ctx.config().heuristic (0 for kNone). The node's
+    // conflicts must be classified (cbs/classify.hpp) first: throws std::logic_error
+    // otherwise. With `why`, also the edges of the graph whose minimum
     // (weighted) vertex cover it is, each with its justification (proof logging):
     // CG's cardinal and DG's dependent pairs (weight 1, MDDs incompatible), WDG's
     // dependent pairs with the two-agent tree behind each weight.
@@ -41,6 +51,7 @@ private:
         int proof_tree = -1;         // with proof logging: the tree proving pair_cost's bound
     };
     int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry);
+    PairSolver solve_pair_;
     std::unordered_map<std::string, PairEntry> memo_;
     std::size_t memo_bytes_ = 0;  // of memo_'s keys
     long long pair_solves_ = 0;

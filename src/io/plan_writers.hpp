@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cbs/search.hpp"
+#include "core/result.hpp"
 #include "core/instance.hpp"
 
 namespace hocbs {

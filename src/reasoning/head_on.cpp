@@ -4,7 +4,7 @@
 
 #include <cassert>
 
-#include "cbs/classification.hpp"
+#include "ct/classification.hpp"
 
 namespace hocbs {
 

@@ -9,9 +9,9 @@
 
 #include <optional>
 
-#include "cbs/ct_node.hpp"
-#include "cbs/search_context.hpp"
-#include "cbs/split.hpp"
+#include "ct/ct_node.hpp"
+#include "ct/search_context.hpp"
+#include "ct/split.hpp"
 
 namespace hocbs {
 
@@ -35,7 +35,7 @@ void classify_head_on(SearchContext& ctx, CTNode& node, Conflict& c);
 // <a_i, a_j, v_pre, v, t+1> / the vertex conflict <a_i, a_j, u, t>.
 Conflict theorem1_predicted_conflict(const Conflict& c, Cell v_pre);
 
-// The split rules, as data (see cbs/split.hpp). a_i is the agent the conflict is
+// The split rules, as data (see ct/split.hpp). a_i is the agent the conflict is
 // head-on for (for the semi rules).
 const SplitRule& semi_head_on_edge_rule();    // Lemma 1
 const SplitRule& head_on_edge_rule();         // Lemma 2

@@ -8,9 +8,9 @@
 
 #include <optional>
 
-#include "cbs/ct_node.hpp"
-#include "cbs/search_context.hpp"
-#include "cbs/split.hpp"
+#include "ct/ct_node.hpp"
+#include "ct/search_context.hpp"
+#include "ct/split.hpp"
 
 namespace hocbs {
 

@@ -9,7 +9,7 @@
 #include "bench/distribute.hpp"
 #include "bench/results.hpp"
 #include "bench/runner.hpp"
-#include "cbs/solver_config.hpp"
+#include "ct/solver_config.hpp"
 #include "io/input_error.hpp"
 
 using namespace hocbs;

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "bench/suite.hpp"
-#include "cbs/solver_config.hpp"
+#include "ct/solver_config.hpp"
 #include "io/input_error.hpp"
 
 using namespace hocbs;

@@ -2,7 +2,7 @@
 // situations): classification, the children each split generates, and end results.
 #include <catch2/catch.hpp>
 
-#include "cbs/search_context.hpp"
+#include "ct/search_context.hpp"
 #include "reasoning/head_on.hpp"
 #include "support/classified_root.hpp"
 #include "support/instances.hpp"

@@ -2,13 +2,16 @@
 // CG, DG and WDG at the root as a property (h(root) <= optimal SOC - root SOC, with
 // the optimum from the independent oracle).
 #include <functional>
+#include <stdexcept>
 
 #include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
 #include "audit/validation.hpp"
-#include "cbs/search_context.hpp"
+#include "cbs/classify.hpp"
+#include "cbs/search.hpp"
+#include "ct/search_context.hpp"
 #include "heuristics/heuristic.hpp"
 #include "heuristics/vertex_cover.hpp"
 #include "properties/tiny.hpp"
@@ -107,7 +110,8 @@ TEST_CASE("heuristics: CG, DG and WDG are admissible at the root (vs the oracle)
             SearchContext ctx(t.instance, distances, config, limits, stats);
             std::unique_ptr<CTNode> root = ctx.make_root({});
             RC_ASSERT(root != nullptr);
-            HeuristicCalculator h;
+            HeuristicCalculator h(&solve_constrained);
+            classify_conflicts(ctx, *root);
             const int value = h.compute(ctx, *root);
             RC_ASSERT(value >= 0);
             RC_ASSERT(root->g + value <= oracle.soc);
@@ -126,7 +130,9 @@ TEST_CASE("heuristics: a head-on corridor meeting has h >= 1 under CG and WDG") 
         Stats stats;
         SearchContext ctx(inst, distances, config, limits, stats);
         auto root = ctx.make_root({});
-        HeuristicCalculator h;
+        HeuristicCalculator h(&solve_constrained);
+        CHECK_THROWS_AS(h.compute(ctx, *root), std::logic_error);  // not classified yet
+        classify_conflicts(ctx, *root);
         const int value = h.compute(ctx, *root);
         INFO(name);
         CHECK(value >= 1);
@@ -148,7 +154,8 @@ TEST_CASE("heuristics: a WDG pair cut short at the parent is not searched again 
         Stats stats;
         SearchContext ctx(inst, distances, config, limits, stats);
         std::unique_ptr<CTNode> root = ctx.make_root({});
-        HeuristicCalculator h;
+        HeuristicCalculator h(&solve_constrained);
+        classify_conflicts(ctx, *root);
         const int at_root = h.compute(ctx, *root);
         CHECK(h.pair_solves() == 1);
         // A child whose new constraint leaves both paths as they are (agent 0 is at
@@ -161,6 +168,7 @@ TEST_CASE("heuristics: a WDG pair cut short at the parent is not searched again 
         child.mdds.assign(2, nullptr);
         child.conflicts = root->conflicts;
         child.g = root->g;
+        classify_conflicts(ctx, child);
         const int at_child = h.compute(ctx, child);
         INFO((limited ? "pair-nodes=1" : "pair-nodes=32"));
         CHECK(at_child >= at_root);

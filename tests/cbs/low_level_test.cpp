@@ -11,7 +11,7 @@
 #include <set>
 #include <tuple>
 
-#include "cbs/search_context.hpp"
+#include "ct/search_context.hpp"
 #include "core/distance_table.hpp"
 #include "io/movingai.hpp"
 #include "low_level/mdd.hpp"

@@ -5,7 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include "audit/tiny_generators.hpp"
-#include "cbs/search_context.hpp"
+#include "cbs/classify.hpp"
+#include "ct/search_context.hpp"
 #include "reasoning/corridor.hpp"
 #include "reasoning/rectangle.hpp"
 #include "reasoning/target.hpp"
@@ -142,7 +143,7 @@ TEST_CASE("rectangle: exits that do not cross give a semi-cardinal rectangle (no
         r->node->conflicts.clear();
         r->node->classified = false;
         r->ctx->update_conflicts(*r->node, {}, {0, 1});
-        r->ctx->classify(*r->node);
+        classify_conflicts(*r->ctx, *r->node);
         return r;
     };
     const auto r = with_paths("ICBS+r");

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <string>
 
-#include "cbs/proof_log.hpp"
+#include "ct/proof_log.hpp"
 #include "cbs/split_rules.hpp"
 
 using namespace hocbs;

@@ -14,9 +14,9 @@
 #include <algorithm>
 #include <map>
 
-#include "cbs/ct_node.hpp"
+#include "ct/ct_node.hpp"
 #include "cbs/search.hpp"
-#include "cbs/split.hpp"
+#include "ct/split.hpp"
 #include "core/distance_table.hpp"
 #include "properties/tiny.hpp"
 

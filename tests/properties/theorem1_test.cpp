@@ -10,8 +10,8 @@
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
-#include "cbs/classification.hpp"
-#include "cbs/search_context.hpp"
+#include "ct/classification.hpp"
+#include "ct/search_context.hpp"
 #include "properties/tiny.hpp"
 #include "reasoning/head_on.hpp"
 #include "support/classified_root.hpp"

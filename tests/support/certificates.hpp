@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "audit/tiny_generators.hpp"
-#include "cbs/proof_log.hpp"
+#include "ct/proof_log.hpp"
 #include "cbs/search.hpp"
 
 namespace hocbs::test {

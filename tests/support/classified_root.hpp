@@ -6,7 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "cbs/search_context.hpp"
+#include "cbs/classify.hpp"
+#include "ct/search_context.hpp"
 
 namespace hocbs::test {
 
@@ -28,7 +29,7 @@ inline std::unique_ptr<Root> classified_root(const Instance& inst, const std::st
     r->ctx = std::make_unique<SearchContext>(inst, r->distances, r->config, r->limits, r->stats);
     r->node = r->ctx->make_root(constraints);
     if (!r->node) return nullptr;
-    r->ctx->classify(*r->node);
+    classify_conflicts(*r->ctx, *r->node);
     return r;
 }
 

@@ -1,16 +1,12 @@
 // Operations on CT nodes shared by the high level and the reasoning modules.
-#include "cbs/search_context.hpp"
+#include "ct/search_context.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cassert>
 #include <cstring>
 
-#include "cbs/classification.hpp"
-#include "reasoning/corridor.hpp"
-#include "reasoning/head_on.hpp"
-#include "reasoning/rectangle.hpp"
-#include "reasoning/target.hpp"
+#include "ct/classification.hpp"
 
 namespace hocbs {
 
@@ -296,47 +292,6 @@ std::unique_ptr<CTNode> SearchContext::make_root(const std::vector<Constraint>& 
     }
     update_conflicts(*root, {}, all);
     return root;
-}
-
-void SearchContext::classify_one(CTNode& node, Conflict& c) {
-    budget().check();
-    {
-        PhaseTimer timer(stats_.time_conflicts_s);
-        c.cls = classify_cardinality(c, mdd(node, c.a1), mdd(node, c.a2));
-    }
-    // Target conflicts first (their split resolves every later conflict with the
-    // parked agent), then corridors (pseudo-corridors included, which did better ahead
-    // of the head-on classes than after them: docs/RESULTS.md), then the head-on
-    // classes, then rectangles.
-    const bool target = config_.target && classify_target(*this, node, c);
-    const bool corridor = !target && config_.corridor && classify_corridor(*this, node, c);
-    if (!target && !corridor && config_.head_on) classify_head_on(*this, node, c);
-    if (!target && !corridor && config_.rectangle) classify_rectangle(*this, node, c);
-    ++stats_.classified[static_cast<int>(c.cls)];
-}
-
-void SearchContext::classify(CTNode& node) {
-    if (node.classified) return;
-    if (config_.prioritize_conflicts) {
-        for (Conflict& c : node.conflicts) {
-            if (c.cls == ConflictClass::kUnknown) {
-                classify_one(node, c);
-            } else if (limits_.check_kept_classes) {
-                // Kept from the parent: it must be what classifying it afresh gives.
-                Conflict fresh = c;
-                forget_class(fresh);
-                const Stats saved = stats_;
-                classify_one(node, fresh);
-                stats_ = saved;
-                if (!(fresh == c) || fresh.cls != c.cls || fresh.kind != c.kind ||
-                    fresh.head_on_for_a1 != c.head_on_for_a1 || fresh.head_on_for_a2 != c.head_on_for_a2)
-                    ++stats_.kept_class_mismatches;
-            }
-        }
-    } else {
-        for (Conflict& c : node.conflicts) c.cls = ConflictClass::kUnknown;
-    }
-    node.classified = true;
 }
 
 }  // namespace hocbs

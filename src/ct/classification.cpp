@@ -1,5 +1,5 @@
 // Cardinal / semi-cardinal / non-cardinal by MDD singletons.
-#include "cbs/classification.hpp"
+#include "ct/classification.hpp"
 
 namespace hocbs {
 

@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "cbs/conflict.hpp"
+#include "core/conflict.hpp"
 
 namespace hocbs {
 

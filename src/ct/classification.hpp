@@ -3,7 +3,7 @@
 // for both agents, semi-cardinal for one, non-cardinal for none.
 #pragma once
 
-#include "cbs/conflict.hpp"
+#include "core/conflict.hpp"
 #include "low_level/mdd.hpp"
 
 namespace hocbs {

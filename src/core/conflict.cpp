@@ -1,5 +1,5 @@
 // Pairwise conflict detection between two paths.
-#include "cbs/conflict.hpp"
+#include "core/conflict.hpp"
 
 #include <algorithm>
 

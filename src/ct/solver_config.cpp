@@ -1,5 +1,5 @@
 // The variant table: names <-> configurations.
-#include "cbs/solver_config.hpp"
+#include "ct/solver_config.hpp"
 
 #include <algorithm>
 #include <charconv>

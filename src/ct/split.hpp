@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "cbs/conflict.hpp"
+#include "core/conflict.hpp"
 #include "low_level/constraint.hpp"
 
 namespace hocbs {

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "cbs/split.hpp"
+#include "ct/split.hpp"
 #include "core/instance.hpp"
 #include "low_level/constraint.hpp"
 

@@ -1,5 +1,5 @@
 // The registry of child processes and the termination handlers (child_processes.hpp).
-#include "core/child_processes.hpp"
+#include "process/child_processes.hpp"
 
 #include <signal.h>
 #include <sys/prctl.h>

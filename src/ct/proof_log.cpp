@@ -1,5 +1,5 @@
 // The certificate writer (proof_log.hpp) and SHA-256 (FIPS 180-4).
-#include "cbs/proof_log.hpp"
+#include "ct/proof_log.hpp"
 
 #include <array>
 #include <charconv>

@@ -11,9 +11,12 @@
 #include <unordered_map>
 #include <vector>
 
-#include "cbs/ct_node.hpp"
-#include "cbs/search.hpp"
-#include "cbs/split.hpp"
+#include "ct/ct_node.hpp"
+#include "ct/limits.hpp"
+#include "ct/solver_config.hpp"
+#include "core/instance.hpp"
+#include "core/stats.hpp"
+#include "ct/split.hpp"
 #include "core/distance_table.hpp"
 #include "low_level/conflict_avoidance.hpp"
 #include "low_level/space_time_astar.hpp"
@@ -79,10 +82,6 @@ public:
     // A root node: every agent planned (in index order, each avoiding the ones before
     // it) under `constraints`, conflicts detected; null if some agent has no path.
     std::unique_ptr<CTNode> make_root(const std::vector<Constraint>& constraints);
-    // ICBS classification by MDD singletons (and the head-on classes when on).
-    void classify(CTNode& node);
-    // Classifies one conflict of the node (its class, kind and head-on flags).
-    void classify_one(CTNode& node, Conflict& c);
     // bfs_distance_without_move, memoised for the solve (the reasoning modules ask the
     // same questions at many CT nodes).
     int distance_without_move(Cell from, Cell to, Cell skip_from = kNoCell);

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "cbs/conflict.hpp"
+#include "core/conflict.hpp"
 #include "core/plan.hpp"
 #include "low_level/constraint.hpp"
 #include "low_level/mdd.hpp"
@@ -16,7 +16,7 @@ namespace hocbs {
 
 struct SplitRule;
 
-struct NodeProof;  // cbs/proof_log.hpp: what a certificate records of the node
+struct NodeProof;  // ct/proof_log.hpp: what a certificate records of the node
 
 struct CTNode {
     int id = 0;

@@ -1,5 +1,5 @@
 // Split rules as data and their instantiation.
-#include "cbs/split.hpp"
+#include "ct/split.hpp"
 
 #include <cassert>
 
