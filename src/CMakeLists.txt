@@ -12,7 +12,7 @@ find_package(CLI11 REQUIRED)
 #   hocbs_search     cbs/                 the high level, the split-rule registry, classification
 # hocbs_search is the solver library, hocbs::hocbs: no process, plotting or SVG code.
 # The tools sit on top of it, and the CLI on top of them.
-#   hocbs_process    process/             child processes (fork/exec/wait, stop with hocbs)
+#   hocbs_process    process/             running programs (the one fork/exec/wait helper), stop with hocbs
 #   hocbs_gen        gen/                 instance generators
 #   hocbs_render     render/              SVG pictures
 #   hocbs_audit      audit/               validation bridge, oracle, lemma checks, audits, lint
@@ -33,7 +33,7 @@ endfunction()
 hocbs_layer(hocbs_core
   SOURCES core/grid.cpp core/instance.cpp core/distance_table.cpp core/feasibility.cpp
           core/plan.cpp core/conflict.cpp core/result.cpp core/budget.cpp
-          io/input_error.cpp io/movingai.cpp io/plan_writers.cpp io/output_files.cpp
+          io/input_error.cpp io/movingai.cpp io/plan_writers.cpp io/output_files.cpp io/text_files.cpp
   LINKS nlohmann_json::nlohmann_json)
 hocbs_layer(hocbs_low_level
   SOURCES low_level/constraint.cpp low_level/conflict_avoidance.cpp
@@ -55,12 +55,12 @@ hocbs_layer(hocbs_search
 add_library(hocbs::hocbs ALIAS hocbs_search)
 set_target_properties(hocbs_search PROPERTIES OUTPUT_NAME hocbs EXPORT_NAME hocbs)
 
-hocbs_layer(hocbs_process SOURCES process/child_processes.cpp)
+hocbs_layer(hocbs_process SOURCES process/child_processes.cpp process/subprocess.cpp)
 hocbs_layer(hocbs_gen SOURCES gen/generators.cpp LINKS hocbs_core)
 hocbs_layer(hocbs_render SOURCES render/svg.cpp LINKS hocbs_core hocbs::mapfv)
 hocbs_layer(hocbs_audit
   SOURCES audit/validation.cpp audit/lemma_check.cpp audit/rule_spec.cpp
-          audit/tiny_generators.cpp audit/shrink.cpp audit/process.cpp audit/lint.cpp
+          audit/tiny_generators.cpp audit/shrink.cpp audit/command_template.cpp audit/lint.cpp
           audit/generator_audit.cpp audit/solver_audit.cpp audit/campaign.cpp audit/claim.cpp
   LINKS hocbs_search hocbs_gen hocbs_process hocbs::mapfv)
 hocbs_layer(hocbs_convert SOURCES convert/plan_convert.cpp LINKS hocbs_audit)
@@ -154,6 +154,11 @@ add_executable(hocbs
   cli/gen.cpp
   cli/bench.cpp
   cli/audit.cpp
+  cli/audit_campaign.cpp
+  cli/audit_lemmas.cpp
+  cli/audit_solver.cpp
+  cli/audit_crosscheck.cpp
+  cli/audit_claim.cpp
   cli/render.cpp
   cli/convert.cpp
   cli/lint.cpp

@@ -95,6 +95,7 @@ add_executable(feasibility-bench core/feasibility_bench.cpp)
 target_link_libraries(feasibility-bench PRIVATE hocbs::gen)
 # Its own binary: it replaces the global operator new with one that can be made to fail.
 hocbs_add_test_suite(alloc_tests core/alloc_failure_test.cpp)
+hocbs_add_test_suite(process_tests process/subprocess_test.cpp)
 hocbs_add_test_suite(io_tests io/movingai_test.cpp io/malformed_test.cpp io/benchmarks_test.cpp
   io/text_conventions_test.cpp)
 

@@ -12,7 +12,9 @@
 
 #include "audit/validation.hpp"
 #include "ct/proof_log.hpp"
-#include "audit/process.hpp"
+#include "audit/command_template.hpp"
+#include "io/text_files.hpp"
+#include "process/subprocess.hpp"
 
 namespace hocbs::audit {
 

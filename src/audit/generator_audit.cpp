@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "audit/lint.hpp"
-#include "audit/process.hpp"
+#include "audit/command_template.hpp"
+#include "io/text_files.hpp"
+#include "process/subprocess.hpp"
 #include "core/feasibility.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
@@ -25,8 +27,8 @@ std::string expand(const std::string& tmpl, const std::map<std::string, std::str
 
 std::map<std::string, std::string> values_for(std::uint64_t seed, const fs::path& map, const fs::path& scen, int k) {
     std::map<std::string, std::string> v{{"seed", std::to_string(seed)},
-                                         {"map", shell_quote(map.string())},
-                                         {"scen", shell_quote(scen.string())}};
+                                         {"map", process::shell_quote(map.string())},
+                                         {"scen", process::shell_quote(scen.string())}};
     if (k > 0) v["k"] = std::to_string(k);
     return v;
 }
@@ -90,7 +92,7 @@ GeneratorAuditReport audit_generator(const GeneratorAuditOptions& o) {
             std::error_code ec;
             fs::remove(map, ec);
             fs::remove(scen, ec);
-            const ProcessOutcome p = run_shell(command, dir / (std::string(which) + ".stdout"),
+            const process::Outcome p = process::run_shell(command, dir / (std::string(which) + ".stdout"),
                                                dir / (std::string(which) + ".stderr"), o.timeout_s);
             r.runtime_s += p.runtime_s;
             const std::string err = tail_lines(dir / (std::string(which) + ".stderr"), 3);
@@ -99,7 +101,7 @@ GeneratorAuditReport audit_generator(const GeneratorAuditOptions& o) {
                 return false;
             }
             if (p.signaled || p.code != 0) {
-                defect("crash", (p.signaled ? "killed by " + signal_name(p.code) : "exit code " + std::to_string(p.code)) +
+                defect("crash", (p.signaled ? "killed by " + process::signal_name(p.code) : "exit code " + std::to_string(p.code)) +
                                     (err.empty() ? "" : "; stderr: " + err));
                 return false;
             }

@@ -22,7 +22,9 @@
 #include <mapfv/input_error.hpp>
 
 #include "audit/validation.hpp"
-#include "audit/process.hpp"
+#include "audit/command_template.hpp"
+#include "io/text_files.hpp"
+#include "process/subprocess.hpp"
 
 namespace hocbs::audit {
 
@@ -141,10 +143,10 @@ double kill_grace_s(double time_s) { return std::max(1.0, 0.1 * time_s); }
 
 std::string expand_command(const std::string& tmpl, const std::string& map, const std::string& scen, int k,
                            const std::string& out, double time_s) {
-    return expand_template(tmpl, {{"map", shell_quote(map)},
-                                  {"scen", shell_quote(scen)},
+    return expand_template(tmpl, {{"map", process::shell_quote(map)},
+                                  {"scen", process::shell_quote(scen)},
                                   {"k", std::to_string(k)},
-                                  {"out", shell_quote(out)},
+                                  {"out", process::shell_quote(out)},
                                   {"time", format_seconds(time_s)},
                                   {"time_ceil", std::to_string(static_cast<long long>(std::ceil(time_s - 1e-9)))},
                                   {"time_ms", std::to_string(std::llround(time_s * 1000))}});
@@ -170,6 +172,12 @@ const SolverPreset* find_preset(std::string_view name) {
     return nullptr;
 }
 
+std::string preset_names() {
+    std::string names;
+    for (const SolverPreset& p : solver_presets()) names += (names.empty() ? "" : ", ") + p.name;
+    return names;
+}
+
 Solver command_solver(const CommandOptions& options) {
     for (const char* needed : {"{map}", "{scen}", "{out}"})
         if (options.command_template.find(needed) == std::string::npos)
@@ -193,7 +201,7 @@ Solver command_solver(const CommandOptions& options) {
             expand_command(options.command_template, map.string(), scen.string(), inst.num_agents(),
                            out.string(), options.timeout_s);
         const double deadline = options.timeout_s + kill_grace_s(options.timeout_s);
-        const ProcessOutcome p = run_shell(command, dir / "solver.stdout", dir / "solver.stderr", deadline);
+        const process::Outcome p = process::run_shell(command, dir / "solver.stdout", dir / "solver.stderr", deadline);
         Answer a;
         a.runtime_s = p.runtime_s;
         // The solver's own last words (the shell's would only say that it died).
@@ -219,11 +227,11 @@ Solver command_solver(const CommandOptions& options) {
                        " s plus a grace of " + format_seconds(kill_grace_s(options.timeout_s)) + " s)";
         } else if (p.signaled) {
             a.kind = Answer::Kind::kCrash;
-            a.detail = "killed by " + signal_name(p.code) + err_note;
+            a.detail = "killed by " + process::signal_name(p.code) + err_note;
         } else if (p.code > 128 && p.code < 128 + 65) {
             a.kind = Answer::Kind::kCrash;
             a.detail = "exit code " + std::to_string(p.code) + " (the shell's code for " +
-                       signal_name(p.code - 128) + ")" + err_note;
+                       process::signal_name(p.code - 128) + ")" + err_note;
         } else if (p.code == 126 || p.code == 127) {
             a.kind = Answer::Kind::kCrash;
             a.detail = "exit code " + std::to_string(p.code) + " (the command could not be run)" + err_note;

@@ -129,6 +129,8 @@ struct SolverPreset {
 };
 const std::vector<SolverPreset>& solver_presets();
 const SolverPreset* find_preset(std::string_view name);
+// "cbsh2rtc, eecbs, lacam3": the presets' names, for messages.
+std::string preset_names();
 
 // One checked answer.
 enum class Verdict : std::uint8_t {

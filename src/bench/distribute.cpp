@@ -1,30 +1,16 @@
 // Job lists for GNU parallel and Slurm array scripts.
 #include "bench/distribute.hpp"
 
-#include <cmath>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <string_view>
 
+#include "process/subprocess.hpp"
+
 namespace hocbs::bench {
 
-std::string shell_quote(const std::string& word) {
-    bool plain = !word.empty();
-    for (char c : word) {
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || std::string_view("-_./=+:,@%").find(c) != std::string_view::npos)) {
-            plain = false;
-            break;
-        }
-    }
-    if (plain) return word;
-    std::string out = "'";
-    for (char c : word) {
-        if (c == '\'') out += "'\\''";
-        else out += c;
-    }
-    return out + "'";
-}
 
 std::string job_command(const Job& job, const std::string& hocbs, const std::string& parts_dir,
                         std::size_t index) {
@@ -32,8 +18,8 @@ std::string job_command(const Job& job, const std::string& hocbs, const std::str
     std::snprintf(name, sizeof name, "%06zu.csv", index);
     char limit[64];
     std::snprintf(limit, sizeof limit, "%g", job.time_limit_s);
-    std::string cmd = shell_quote(hocbs) + " bench run-one";
-    auto arg = [&](const char* flag, const std::string& value) { cmd += std::string(" ") + flag + " " + shell_quote(value); };
+    std::string cmd = process::shell_quote(hocbs) + " bench run-one";
+    auto arg = [&](const char* flag, const std::string& value) { cmd += std::string(" ") + flag + " " + process::shell_quote(value); };
     arg("--suite", job.suite);
     arg("--map-name", job.map_name);
     arg("--scen-name", job.scen);
@@ -66,7 +52,7 @@ std::string slurm_script(const SlurmOptions& o) {
     std::string s = "#!/bin/bash\n"
                     "# Slurm job array written by `hocbs bench --slurm`: each task runs " +
                     std::to_string(chunk) + " consecutive line(s) of the job list.\n"
-                    "# Submit: sbatch THIS_FILE; afterwards: hocbs bench merge " + shell_quote(o.parts_dir) +
+                    "# Submit: sbatch THIS_FILE; afterwards: hocbs bench merge " + process::shell_quote(o.parts_dir) +
                     " -o RESULTS.csv\n";
     s += "#SBATCH --job-name=" + o.job_name + "\n";
     s += "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n";
@@ -75,11 +61,11 @@ std::string slurm_script(const SlurmOptions& o) {
     s += "#SBATCH --time=" + std::to_string(minutes) + "\n";
     s += "#SBATCH --output=" + o.parts_dir + "/slurm-%A_%a.out\n";
     s += "set -uo pipefail\n";
-    s += "JOBS=" + shell_quote(o.jobs_file) + "\n";
+    s += "JOBS=" + process::shell_quote(o.jobs_file) + "\n";
     s += "CHUNK=" + std::to_string(chunk) + "\n";
     s += "first=$(( SLURM_ARRAY_TASK_ID * CHUNK + 1 ))\n";
     s += "last=$(( first + CHUNK - 1 ))\n";
-    s += "mkdir -p " + shell_quote(o.parts_dir) + "\n";
+    s += "mkdir -p " + process::shell_quote(o.parts_dir) + "\n";
     s += "sed -n \"${first},${last}p\" \"$JOBS\" | while IFS= read -r cmd; do\n"
          "  bash -c \"$cmd\" || echo \"run failed ($?): $cmd\" >&2\n"
          "done\n";

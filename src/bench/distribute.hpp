@@ -11,9 +11,6 @@
 
 namespace hocbs::bench {
 
-// A word quoted for POSIX sh ('...' with embedded quotes escaped).
-std::string shell_quote(const std::string& word);
-
 // The run-one command line of a job, writing parts_dir/<index>.csv.
 std::string job_command(const Job& job, const std::string& hocbs, const std::string& parts_dir,
                         std::size_t index);

@@ -1,15 +1,11 @@
-// CBSH2-RTC runs in benchmarks: the command, the process (fork + exec, a deadline,
-// wait4 for the peak memory), and reading its CSV and plan into a result row.
+// CBSH2-RTC runs in benchmarks: the command, the process (process/subprocess.hpp: a
+// deadline, the peak memory), and reading its CSV and plan into a result row.
 #include "bench/external.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
-#include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,16 +13,15 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include <mapfv/check.hpp>
 #include <mapfv/input_error.hpp>
 #include <mapfv/plan.hpp>
 
-#include "audit/process.hpp"
+#include "io/text_files.hpp"
+#include "process/subprocess.hpp"
 #include "audit/validation.hpp"
 #include "bench/runner.hpp"
-#include "process/child_processes.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
 
@@ -138,66 +133,28 @@ RunRecord run_external(const Job& job) {
     const fs::path dir = dir_template;
     const std::string csv = (dir / "result.csv").string(), paths = (dir / "paths.txt").string();
     const std::string out = (dir / "output.txt").string();
-    const std::vector<std::string> args = cbsh2rtc_argv(job, csv, paths);
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-
     RunRecord r = base_record(job);
-    const auto started = std::chrono::steady_clock::now();
-    std::fflush(nullptr);
-    const pid_t parent = ::getpid();
-    const pid_t pid = ::fork();
-    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid == 0) {
-        ::setpgid(0, 0);
-        if (!children::die_with_parent(parent)) ::_exit(70);
-        const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        const int null_in = ::open("/dev/null", O_RDONLY);
-        if (fd < 0 || null_in < 0) ::_exit(70);
-        ::dup2(null_in, 0);
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        ::execv(argv[0], argv.data());
-        std::fprintf(stderr, "cannot run %s: %s\n", argv[0], std::strerror(errno));
-        ::_exit(127);
-    }
-    ::setpgid(pid, pid);
-    children::add(-pid);
-    const double deadline = job.time_limit_s + std::max(1.0, 0.1 * job.time_limit_s);
-    int status = 0;
-    rusage usage{};
-    bool killed = false;
-    while (true) {
-        const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
-        if (done == pid) break;
-        if (done < 0 && errno != EINTR) throw std::runtime_error(std::string("wait4: ") + std::strerror(errno));
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (!killed && elapsed > deadline) {
-            ::kill(-pid, SIGKILL);
-            killed = true;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(elapsed < 1 ? 2 : 20));
-    }
-    ::kill(-pid, SIGKILL);  // leftovers of its group
-    children::remove(-pid);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    process::Command command;
+    command.argv = cbsh2rtc_argv(job, csv, paths);
+    command.stdout_file = command.stderr_file = out;
+    command.deadline_s = job.time_limit_s + std::max(1.0, 0.1 * job.time_limit_s);
+    const process::Outcome run = process::run(command);
+    const double wall = run.runtime_s;
     try {
-        if (killed) {
+        if (run.timed_out) {
             r.status = "timeout";
             r.runtime_s = wall;
             r.reason = "killed after " + format_seconds(wall) + " s (it ran past its own time limit)";
-        } else if (WIFSIGNALED(status)) {
+        } else if (run.signaled) {
             r.status = "crashed";
             r.runtime_s = wall;
-            r.reason = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
-                       strsignal(WTERMSIG(status)) + "): " + audit::tail_lines(out, 3);
+            r.reason = "killed by " + process::signal_name(run.code) + ": " + tail_lines(out, 3);
         } else if (!fs::exists(csv)) {
             r.status = "error";
             r.runtime_s = wall;
-            r.reason = "exit status " + std::to_string(WEXITSTATUS(status)) + ", no results file: " + audit::tail_lines(out, 3);
+            r.reason = "exit status " + std::to_string(run.code) + ", no results file: " + tail_lines(out, 3);
         } else {
-            r = cbsh2rtc_record(job, audit::read_small_file(csv), csv, audit::read_small_file(paths, std::size_t{1} << 30), paths);
+            r = cbsh2rtc_record(job, read_small_file(csv), csv, read_small_file(paths, std::size_t{1} << 30), paths);
         }
     } catch (const InputError& e) {
         r.status = "error";
@@ -206,7 +163,7 @@ RunRecord run_external(const Job& job) {
         r.status = "error";
         r.reason = e.what();
     }
-    r.peak_memory_bytes = static_cast<long long>(usage.ru_maxrss) * 1024;
+    r.peak_memory_bytes = run.peak_memory_bytes;
     std::error_code ec;
     fs::remove_all(dir, ec);
     return r;

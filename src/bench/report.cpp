@@ -1,13 +1,6 @@
 // Report: success/runtime tables and plots per map, Table 1 style comparisons.
 #include "bench/report.hpp"
 
-#include "bench/external.hpp"
-#include "bench/side_by_side.hpp"
-
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -17,12 +10,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/external.hpp"
+#include "bench/side_by_side.hpp"
 #include "ct/solver_config.hpp"
-#include "process/child_processes.hpp"
 #include "io/input_error.hpp"
 #include "io/output_files.hpp"
-
-extern char** environ;
+#include "process/subprocess.hpp"
 
 namespace hocbs::bench {
 
@@ -288,31 +281,21 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
     if (options.gnuplot.empty()) {
         outcome.note = "gnuplot not run (as asked): run `gnuplot plots.gp` in " + options.out_dir.string();
     } else {
-        const std::string log = (options.out_dir / "gnuplot.log").string();
-        posix_spawn_file_actions_t actions;
-        posix_spawn_file_actions_init(&actions);
-        posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_adddup2(&actions, 1, 2);
         const std::string dir = options.out_dir.string();
-        posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-        std::string prog = options.gnuplot, script = "plots.gp";
-        char* argv[] = {prog.data(), script.data(), nullptr};
-        pid_t pid = 0;
-        const int rc = posix_spawnp(&pid, prog.c_str(), &actions, nullptr, argv, environ);
-        posix_spawn_file_actions_destroy(&actions);
-        int status = 0;
-        if (rc == 0) {
-            children::add(pid);
-            while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-            }
-            children::remove(pid);
-        }
-        if (rc != 0 || (WIFEXITED(status) && WEXITSTATUS(status) == 127)) {
+        process::Command command;
+        command.argv = {options.gnuplot, "plots.gp"};
+        command.search_path = true;
+        command.stdout_file = command.stderr_file = options.out_dir / "gnuplot.log";
+        command.working_dir = options.out_dir;
+        command.deadline_s = 300;  // a dozen small plots take a second or two
+        const process::Outcome run = process::run(command);
+        if (!run.signaled && run.code == 127) {
             outcome.note = "gnuplot (" + options.gnuplot +
                            ") is not installed: wrote the .dat files and plots.gp; install gnuplot-nox and run "
                            "`gnuplot plots.gp` in " + dir;
-        } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-            outcome.note = "gnuplot failed: see " + log;
+        } else if (!run.exited_ok()) {
+            outcome.note = std::string("gnuplot failed") + (run.timed_out ? " (stopped after 300 s)" : "") + ": see " +
+                           (options.out_dir / "gnuplot.log").string();
         } else {
             outcome.plotted = true;
             for (const auto& [map, unused] : by_map) {

@@ -14,6 +14,7 @@
 
 #include "bench/external.hpp"
 #include "ct/solver_config.hpp"
+#include "audit/command_template.hpp"
 #include "gen/generators.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
@@ -97,12 +98,6 @@ void check_fields(const std::string& file, const std::string& where, const json&
             fail(file, where, "unknown field '" + key + "' (known: " + list + ")");
         }
     }
-}
-
-std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-    for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size()))
-        s.replace(pos, from.size(), to);
-    return s;
 }
 
 bool has_glob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
@@ -448,11 +443,11 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
         for (int k : e.agents) {
             std::vector<std::string> patterns;
             for (const std::string& pat : e.scen) {
-                const std::string with_k = replace_all(pat, "{k}", std::to_string(k));
+                const std::string with_k = audit::replace_all(pat, "{k}", std::to_string(k));
                 if (e.indices.empty()) {
                     patterns.push_back(with_k);
                 } else {
-                    for (int i : e.indices) patterns.push_back(replace_all(with_k, "{i}", std::to_string(i)));
+                    for (int i : e.indices) patterns.push_back(audit::replace_all(with_k, "{i}", std::to_string(i)));
                 }
             }
             std::vector<std::string> files;  // relative to root

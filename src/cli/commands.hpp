@@ -4,6 +4,8 @@
 #pragma once
 
 #include <functional>
+#include <iostream>
+#include <string>
 #include <utility>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +21,12 @@ inline constexpr int kExitBadInput = 2;   // unreadable input, bad arguments
 inline constexpr int kExitLimit = 3;      // a time or node limit was reached
 inline constexpr int kExitInfeasible = 4; // proven to have no solution
 
+// Prints "hocbs: MESSAGE" on stderr; returns kExitBadInput.
+inline int bad_input(const std::string& message) {
+    std::cerr << "hocbs: " << message << '\n';
+    return kExitBadInput;
+}
+
 Action add_info(CLI::App& app);
 Action add_solve(CLI::App& app);
 Action add_gen(CLI::App& app);
@@ -27,7 +35,12 @@ Action add_audit(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_convert(CLI::App& app);
 Action add_lint(CLI::App& app);
-// `audit generator`, a subcommand of `audit` (cli/audit_generator.cpp).
+// The subcommands of `audit`, one file each (cli/audit_*.cpp): each registers its
+// options under `audit` and returns its app and action.
+std::pair<CLI::App*, Action> add_audit_lemmas(CLI::App* audit);
+std::pair<CLI::App*, Action> add_audit_solver(CLI::App* audit);
+std::pair<CLI::App*, Action> add_audit_crosscheck(CLI::App* audit);
+std::pair<CLI::App*, Action> add_audit_claim(CLI::App* audit);
 std::pair<CLI::App*, Action> add_audit_generator(CLI::App* audit);
 
 }  // namespace hocbs::cli

@@ -9,6 +9,7 @@
 #include "bench/distribute.hpp"
 #include "bench/results.hpp"
 #include "bench/runner.hpp"
+#include "process/subprocess.hpp"
 #include "ct/solver_config.hpp"
 #include "io/input_error.hpp"
 
@@ -181,9 +182,9 @@ TEST_CASE("run_jobs: several processes, every solved plan validated", "[bench][r
 }
 
 TEST_CASE("job lists quote their words for the shell", "[bench][distribute]") {
-    CHECK(shell_quote("plain/path-1.map") == "plain/path-1.map");
-    CHECK(shell_quote("it's here") == "'it'\\''s here'");
-    CHECK(shell_quote("") == "''");
+    CHECK(process::shell_quote("plain/path-1.map") == "plain/path-1.map");
+    CHECK(process::shell_quote("it's here") == "'it'\\''s here'");
+    CHECK(process::shell_quote("") == "''");
     Job j;
     j.suite = "s";
     j.map_name = "m";
