@@ -1,4 +1,4 @@
-# libFuzzer harnesses (issue 9). Each harness is one LLVMFuzzerTestOneInput that checks
+# libFuzzer harnesses (docs/testing.md). Each harness is one LLVMFuzzerTestOneInput that checks
 # a property (round trip, agreement with a reference or with the oracle) and aborts
 # when it fails. Two ways to run them:
 #  * replay drivers (any compiler, with the tests): replay_<harness> feeds every file

@@ -36,7 +36,7 @@ namespace {
 
 using namespace hocbs;
 
-// The instance as a .map + .scen pair, for the failure message (FORMATS.md: every
+// The instance as a .map + .scen pair, for the failure message (docs/formats.md: every
 // interesting instance can be written out for any MAPF tool).
 std::string show(const Instance& inst) {
     std::ostringstream out;

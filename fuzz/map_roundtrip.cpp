@@ -22,7 +22,7 @@ namespace {
 
 using hocbs::fuzz::check_input_error;
 
-// Blocked sets to try: the defaults of FORMATS.md, the other tools', none, and one
+// Blocked sets to try: the defaults of docs/formats.md, the other tools', none, and one
 // the hocbs reader must reject ('X' is no map character; mapfv also rejects '.').
 constexpr std::array<const char*, 6> kBlockedSets = {"@OTW", "@T", "@OTWGS", "", "W.", "@X"};
 

@@ -1,6 +1,6 @@
 // Fuzz harness: the validator's plan checker (mapfv::check_plan) on arbitrary plans
 // for a fixed 5x4 instance with 4 agents, against a deliberately naive reference
-// written here from FORMATS.md (pairwise, time step by time step, no cleverness).
+// written here from docs/formats.md (pairwise, time step by time step, no cleverness).
 // Input: a mode byte (movement rules, claimed SOC/makespan, number of paths), then
 // per path a length and moves (wait, l, r, u, d, towards the goal, or any cell).
 // Properties: the verdicts agree; the first violation has the reference's first kind
@@ -281,7 +281,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         FUZZ_CHECK(first.violations.size() == 1, "max_violations = 1 reports more than one");
         FUZZ_CHECK(first.violations[0].message == all.violations[0].message,
                    "truncation changes the first violation");
-        // Found by this harness (issue 9): a report cut at the limit after a start/goal
+        // Found by this harness: a report cut at the limit after a start/goal
         // violation, or after the only one of the last time step, was not marked
         // truncated (fixed in validator/src/check.cpp; regression: truncated-flag).
         FUZZ_CHECK(all.violations.size() == 1 || first.truncated,

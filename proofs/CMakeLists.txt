@@ -1,4 +1,4 @@
-# proofs/: machine-checked Coq proofs of the paper's split lemmas (issue 10).
+# proofs/: machine-checked Coq proofs of the paper's split lemmas.
 # Registers ctest tests (prefix "proofs") that compile every .v file with coqc in
 # dependency order (into the build tree, never the source tree), forbid unfinished
 # proofs and unproved assumptions, and check `Print Assumptions` output.

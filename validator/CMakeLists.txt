@@ -1,4 +1,4 @@
-# mapfv: the independent plan validator, exact reference solver (issue 3) and
+# mapfv: the independent plan validator, exact reference solver and
 # certificate checker, and the mapf-validate and mapf-certify programs. Shares no
 # code with src/ (checked by the test validator.independence, see
 # cmake/check_independence.cmake).

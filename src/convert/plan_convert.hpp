@@ -1,4 +1,4 @@
-// Plans between formats (shared/docs/FORMATS.md): reads any of this project's JSON,
+// Plans between formats (docs/formats.md): reads any of this project's JSON,
 // lacam/pibt2 results, CBSH2-RTC/EECBS paths and MAPF Tracker action strings through
 // the validator's readers (format detected from the content) and writes any of them.
 // Lossless in the motion: every agent is at the same cell at every time (formats that

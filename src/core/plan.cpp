@@ -1,4 +1,4 @@
-// Costs of paths and plans (FORMATS.md definitions).
+// Costs of paths and plans (docs/formats.md).
 #include "core/plan.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Paths and plans, and their costs as defined in shared/docs/FORMATS.md: an agent's
+// Paths and plans, and their costs as defined in docs/formats.md: an agent's
 // cost is the first time after which it stays at its goal forever (trailing waits
 // at the goal are free); SOC sums the costs, makespan is the largest.
 #pragma once

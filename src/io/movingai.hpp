@@ -1,5 +1,5 @@
 // Readers and writers for MovingAI .map (Sturtevant 2012) and .scen (Stern et al.
-// 2019) files, tolerant of the quirks listed in shared/docs/FORMATS.md and strict
+// 2019) files, tolerant of the quirks listed in docs/formats.md and strict
 // about everything else: bad input raises InputError with file:line.
 #pragma once
 

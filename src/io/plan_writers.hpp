@@ -1,4 +1,4 @@
-// Writers for the plan formats of shared/docs/FORMATS.md: this project's JSON result,
+// Writers for the plan formats of docs/formats.md: this project's JSON result,
 // the lacam/pibt2 result file (read by mapf-visualizer), CBSH2-RTC/EECBS paths
 // ((row, column) order) and MAPF Tracker action strings. The JSON writer is the one
 // place that names the result keys.

@@ -52,7 +52,7 @@ hocbs_audit_cli_test("audit solver rejects --max-size 7x7" 2
 hocbs_audit_cli_test("audit solver rejects --expect bounded:0.5" 2
   COMMAND ${HOCBS} audit solver --cmd "s {map} {scen} {out}" --expect bounded:0.5 STDERR "--expect")
 
-# Real solvers' behaviours (issue: auditing real solvers): a solver's own timeout, a
+# Real solvers' behaviours (docs/auditing.md): a solver's own timeout, a
 # slow start, a crash on infeasible instances, a solver that ignores {time}, two
 # failure classes at once, and the presets.
 hocbs_audit_cli_test("audit solver: a solver's own timeout ('Timeout,') is a timeout, not a failure, not shrunk" 3

@@ -1,4 +1,4 @@
-// MovingAI readers: the real-file quirks of FORMATS.md are accepted, writers round-trip.
+// MovingAI readers: the real-file quirks of docs/formats.md are accepted, writers round-trip.
 #include <catch2/catch.hpp>
 
 #include <sstream>

@@ -1,4 +1,4 @@
-# Tests of the independent validator (issue 3): `ctest -R validator` runs them all.
+# Tests of the independent validator: `ctest -R validator` runs them all.
 #   validator-tests   Catch2 + RapidCheck unit and property tests (one ctest each)
 #   validator.cli.*   mapf-validate on the files in data/, with exact exit codes
 #   validator.certify.cli.*  mapf-certify on the certificates in data/cert/, likewise

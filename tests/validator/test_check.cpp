@@ -323,7 +323,7 @@ TEST_CASE("an agent that finished early still blocks its cell", "[check]") {
     CHECK(check_plan(in2, ok).makespan == 2);
 }
 
-TEST_CASE("SOC and makespan follow FORMATS.md", "[check]") {
+TEST_CASE("SOC and makespan follow docs/formats.md", "[check]") {
     const Instance in = vtest::instance({"....", "@.@@"}, {{1, 0}, {0, 0}}, {{1, 0}, {3, 0}});
     // Agent 0 leaves its goal for the pocket twice (the second time pointlessly): its
     // cost is its last arrival, t=5.

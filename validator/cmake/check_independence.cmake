@@ -1,4 +1,4 @@
-# The independence check of issue 3: validator/ (and its tests in tests/validator/)
+# The independence check (docs/architecture.md): validator/ (and its tests in tests/validator/)
 # must share no code with src/. Fails if a source file #includes a header that
 # resolves into src/, starts with one of src/'s folders (core/, io/, ...) or with
 # hocbs/, or if a CMake file there links a target defined under src/ (or any hocbs

@@ -91,7 +91,7 @@ Grid Grid::from_rows(const std::vector<std::string>& rows, const MapOptions& opt
 
 namespace {
 
-// One header value: "height 32" -> 32, with the checks of FORMATS.md.
+// One header value: "height 32" -> 32, with the checks of docs/formats.md.
 int header_size(const Line& line, std::string_view key, std::string_view value,
                 const std::string& file) {
     auto v = detail::parse_int64(value);

@@ -1,4 +1,4 @@
-// A grid cell as (x, y): x = column, y = row, 0-based, origin top-left (FORMATS.md).
+// A grid cell as (x, y): x = column, y = row, 0-based, origin top-left (docs/formats.md).
 #pragma once
 
 #include <compare>

@@ -1,4 +1,4 @@
-// The plan checker: every rule of FORMATS.md, with violations in words, in time
+// The plan checker: every rule of docs/formats.md, with violations in words, in time
 // linear in the total length of the paths.
 #pragma once
 
@@ -64,7 +64,7 @@ struct Report {
     /// either: the same motion gives the same count); equal to the SOC when every path
     /// ends at its agent's goal.
     std::uint64_t steps = 0;
-    /// SOC and makespan (FORMATS.md), known when every path ends at its goal.
+    /// SOC and makespan (docs/formats.md), known when every path ends at its goal.
     std::optional<std::int64_t> soc;
     std::optional<std::int64_t> makespan;
     std::vector<std::int64_t> costs;          ///< per agent; -1 if it does not end at its goal

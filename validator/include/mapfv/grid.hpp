@@ -18,7 +18,7 @@ inline constexpr std::string_view kMapSymbols = ".GS@OTW";
 
 struct MapOptions {
     /// Which map characters are blocked; the others of kMapSymbols are free.
-    /// Default "@OTW" (FORMATS.md); "@T" matches MAPF Tracker/lacam, "@OTWGS"
+    /// Default "@OTW" (docs/formats.md); "@T" matches MAPF Tracker/lacam, "@OTWGS"
     /// (everything but '.') matches CBSH2-RTC/EECBS. Must be a subset of "@OTWGS".
     std::string blocked = "@OTW";
 };

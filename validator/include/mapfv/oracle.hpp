@@ -41,7 +41,7 @@ struct OracleResult {
     std::string message;  ///< why, for too_large / limit_reached / infeasible
 };
 
-/// Optimal sum of costs of `instance` (FORMATS.md: an agent's cost is its last
+/// Optimal sum of costs of `instance` (docs/formats.md: an agent's cost is its last
 /// arrival at its goal, so waiting at the goal and leaving again is paid for).
 ///
 /// Search: A* over joint states (every agent's cell, and a per-agent "done" flag that

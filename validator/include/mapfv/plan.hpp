@@ -1,5 +1,5 @@
 // Plans (one path per agent) and the readers/writers of the four plan formats of
-// FORMATS.md: this project's JSON, lacam/pibt2 results, CBSH2-RTC/EECBS paths and
+// docs/formats.md: this project's JSON, lacam/pibt2 results, CBSH2-RTC/EECBS paths and
 // MAPF Tracker action strings, with detection of the format from the content.
 #pragma once
 
@@ -93,7 +93,7 @@ std::string write_plan(const Plan& plan, PlanFormat format, const WriteOptions& 
 inline Cell position_at(const Path& path, std::size_t t) {
     return t < path.size() ? path[t] : path.back();
 }
-/// The cost of a path to `goal` (FORMATS.md): the first time after which the agent
+/// The cost of a path to `goal` (docs/formats.md): the first time after which the agent
 /// stays at goal forever, i.e. trailing waits at the goal are free. -1 if the path
 /// is empty or does not end at goal.
 std::int64_t path_cost(const Path& path, Cell goal);
