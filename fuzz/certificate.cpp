@@ -28,12 +28,14 @@ struct FixedInstance {
 };
 
 std::string map_text(int h, int w, const std::vector<std::string>& rows) {
-    std::string t = "type octile\nheight " + std::to_string(h) + "\nwidth " + std::to_string(w) + "\nmap\n";
+    std::string t =
+        "type octile\nheight " + std::to_string(h) + "\nwidth " + std::to_string(w) + "\nmap\n";
     for (const auto& r : rows) t += r + "\n";
     return t;
 }
 
-std::string scen_text(const std::string& map, int w, int h, const std::vector<std::vector<int>>& rows) {
+std::string scen_text(const std::string& map, int w, int h,
+                      const std::vector<std::vector<int>>& rows) {
     std::string t = "version 1\n";
     for (const auto& r : rows) {
         t += "0\t" + map + "\t" + std::to_string(w) + "\t" + std::to_string(h);
@@ -46,7 +48,8 @@ std::string scen_text(const std::string& map, int w, int h, const std::vector<st
 const std::vector<FixedInstance>& instances() {
     static const std::vector<FixedInstance> all = [] {
         std::vector<FixedInstance> v;
-        auto add = [&](std::string name, int h, int w, std::vector<std::string> rows, std::vector<std::vector<int>> agents) {
+        auto add = [&](std::string name, int h, int w, std::vector<std::string> rows,
+                       std::vector<std::vector<int>> agents) {
             FixedInstance f;
             f.name = name;
             f.map = map_text(h, w, rows);
@@ -56,8 +59,10 @@ const std::vector<FixedInstance>& instances() {
             const mapfv::Grid g = mapfv::parse_map(f.map, name + ".map");
             const mapfv::Instance in = mapfv::parse_scen(f.scen, name + ".scen", g, f.k);
             const mapfv::OracleResult r = mapfv::solve_optimal(in);
-            if (r.status == mapfv::OracleStatus::optimal) f.optimum = r.soc;
-            else FUZZ_CHECK(r.status == mapfv::OracleStatus::infeasible, "oracle: " + r.message);
+            if (r.status == mapfv::OracleStatus::optimal)
+                f.optimum = r.soc;
+            else
+                FUZZ_CHECK(r.status == mapfv::OracleStatus::infeasible, "oracle: " + r.message);
             v.push_back(std::move(f));
         };
         add("swap", 2, 3, {"...", "..."}, {{0, 0, 2, 0, 2}, {2, 0, 0, 0, 2}});
@@ -65,7 +70,8 @@ const std::vector<FixedInstance>& instances() {
         add("target", 2, 3, {"...", "@.@"}, {{0, 0, 2, 0, 2}, {1, 1, 1, 0, 1}});
         add("tcorr", 3, 7, {"..@@@..", ".......", "..@@@.."}, {{0, 1, 6, 1, 6}, {6, 0, 3, 1, 4}});
         add("grid4", 4, 4, {"....", "....", "....", "...."}, {{0, 1, 3, 2, 4}, {1, 0, 2, 3, 4}});
-        add("grid3", 3, 3, {"...", "...", "..."}, {{0, 0, 2, 0, 2}, {2, 0, 0, 0, 2}, {0, 2, 2, 2, 2}});
+        add("grid3", 3, 3, {"...", "...", "..."},
+            {{0, 0, 2, 0, 2}, {2, 0, 0, 0, 2}, {0, 2, 2, 2, 2}});
         add("row5", 2, 5, {".....", ".@@@."}, {{1, 0, 4, 1, 4}, {3, 0, 0, 1, 4}});
         return v;
     }();
@@ -87,8 +93,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.max_cover_work = 10'000;
     mapfv::cert::CertifyResult r;
     try {
-        r = mapfv::cert::certify(text, "fuzz.jsonl", inst->map, inst->name + ".map", inst->scen, inst->name + ".scen",
-                                 inst->k, options);
+        r = mapfv::cert::certify(text, "fuzz.jsonl", inst->map, inst->name + ".map", inst->scen,
+                                 inst->name + ".scen", inst->k, options);
     } catch (const mapfv::InputError& e) {
         hocbs::fuzz::check_input_error(e, text, "fuzz.jsonl");
         return 0;
@@ -102,8 +108,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!inst->optimum) {
         FUZZ_CHECK(!r.optimal, "an optimal claim verified for an infeasible instance\n" + ctx);
     } else {
-        FUZZ_CHECK(r.value <= *inst->optimum,
-                   "verified a claim above the optimum " + std::to_string(*inst->optimum) + "\n" + ctx);
+        FUZZ_CHECK(r.value <= *inst->optimum, "verified a claim above the optimum " +
+                                                  std::to_string(*inst->optimum) + "\n" + ctx);
         if (r.optimal) FUZZ_CHECK(r.value == *inst->optimum, "verified a wrong optimum\n" + ctx);
     }
     FUZZ_CHECK(!r.bound || *r.bound >= r.value, "verified with a bound below the claim\n" + ctx);

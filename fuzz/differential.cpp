@@ -25,9 +25,9 @@
 
 #include "audit/validation.hpp"
 #include "cbs/search.hpp"
-#include "ct/solver_config.hpp"
 #include "core/distance_table.hpp"
 #include "core/feasibility.hpp"
+#include "ct/solver_config.hpp"
 #include "fuzz_support.hpp"
 #include "io/movingai.hpp"
 #include "io/plan_writers.hpp"
@@ -86,7 +86,8 @@ void check_written_plan(const Instance& inst, const Result& r, PlanFormat format
     mapfv::ReadOptions ro;
     ro.starts = minst.starts;
     // A Tracker plan where nobody moves is blank: detection cannot tell (say the format).
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos) ro.format = mapfv::PlanFormat::tracker;
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        ro.format = mapfv::PlanFormat::tracker;
     mapfv::Plan read;
     try {
         read = mapfv::parse_plan(text, "written", ro);
@@ -95,9 +96,10 @@ void check_written_plan(const Instance& inst, const Result& r, PlanFormat format
                               "\n--- written ---\n" + text + ctx);
     }
     const mapfv::Plan expected = to_mapfv(r.plan, inst.grid);
-    FUZZ_CHECK(mapfv::same_motion(read.paths, expected.paths),
-               "hocbs's plan writer and the validator's reader disagree on the motion\n--- written ---\n" +
-                   text + ctx);
+    FUZZ_CHECK(
+        mapfv::same_motion(read.paths, expected.paths),
+        "hocbs's plan writer and the validator's reader disagree on the motion\n--- written ---\n" +
+            text + ctx);
     const mapfv::Report report = mapfv::check_plan(minst, read);
     FUZZ_CHECK(report.valid(), "the written plan is rejected: " + first_violation(report) +
                                    "\n--- written ---\n" + text + ctx);
@@ -118,8 +120,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     oo.max_expansions = 300'000;
     const mapfv::OracleResult oracle = mapfv::solve_optimal(to_mapfv(inst), oo);
     if (verbose)
-        std::fprintf(stderr, "oracle: %s soc %lld, %llu expanded\n", mapfv::to_string(oracle.status).c_str(),
-                     static_cast<long long>(oracle.soc), static_cast<unsigned long long>(oracle.expanded));
+        std::fprintf(stderr, "oracle: %s soc %lld, %llu expanded\n",
+                     mapfv::to_string(oracle.status).c_str(), static_cast<long long>(oracle.soc),
+                     static_cast<unsigned long long>(oracle.expanded));
     const bool known = oracle.status == mapfv::OracleStatus::optimal;
     const bool infeasible = oracle.status == mapfv::OracleStatus::infeasible;
     if (known) {
@@ -135,13 +138,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // The exact feasibility test agrees with the oracle both ways, in both motion models.
     if (known || infeasible) {
         const FeasibilityVerdict v = decide_feasibility(inst);
-        FUZZ_CHECK(v.feasible == known, std::string("the feasibility test says ") +
-                                            (v.feasible ? "feasible" : "infeasible (" + v.reason + ")") +
-                                            ", the oracle the opposite" + ctx);
+        FUZZ_CHECK(v.feasible == known,
+                   std::string("the feasibility test says ") +
+                       (v.feasible ? "feasible" : "infeasible (" + v.reason + ")") +
+                       ", the oracle the opposite" + ctx);
         mapfv::OracleOptions strict = oo;
         strict.allow_rotations = false;
         const mapfv::OracleResult no_rot = mapfv::solve_optimal(to_mapfv(inst), strict);
-        if (no_rot.status == mapfv::OracleStatus::optimal || no_rot.status == mapfv::OracleStatus::infeasible) {
+        if (no_rot.status == mapfv::OracleStatus::optimal ||
+            no_rot.status == mapfv::OracleStatus::infeasible) {
             const FeasibilityVerdict w = decide_feasibility(inst, MotionModel::kNoRotations);
             FUZZ_CHECK(w.feasible == (no_rot.status == mapfv::OracleStatus::optimal),
                        "the feasibility test without rotations disagrees with the oracle" + ctx);
@@ -170,36 +175,41 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const Result r = solve(inst, *config, limits);
         const std::string who = v + ": " + to_string(r.status);
         if (verbose)
-            std::fprintf(stderr, "%s soc %lld lb %lld in %.3f s, %lld CT nodes\n", who.c_str(), r.soc,
-                         r.lower_bound, r.runtime_s, static_cast<long long>(r.stats.ct_expanded));
+            std::fprintf(stderr, "%s soc %lld lb %lld in %.3f s, %lld CT nodes\n", who.c_str(),
+                         r.soc, r.lower_bound, r.runtime_s,
+                         static_cast<long long>(r.stats.ct_expanded));
         FUZZ_CHECK(r.solver == v, who + " reports solver " + r.solver);
         switch (r.status) {
             case SolveStatus::kOptimal: {
-                FUZZ_CHECK(!infeasible, who + " returned a plan, the oracle proves infeasibility" + ctx);
-                FUZZ_CHECK(!known || r.soc == oracle.soc,
-                           who + " soc " + std::to_string(r.soc) + " != optimal " +
-                               std::to_string(oracle.soc) + ctx);
-                FUZZ_CHECK(!answer || *answer == r.soc,
-                           who + " soc " + std::to_string(r.soc) + " but " + answered_by + " gave " +
-                               std::to_string(*answer) + ctx);
+                FUZZ_CHECK(!infeasible,
+                           who + " returned a plan, the oracle proves infeasibility" + ctx);
+                FUZZ_CHECK(!known || r.soc == oracle.soc, who + " soc " + std::to_string(r.soc) +
+                                                              " != optimal " +
+                                                              std::to_string(oracle.soc) + ctx);
+                FUZZ_CHECK(!answer || *answer == r.soc, who + " soc " + std::to_string(r.soc) +
+                                                            " but " + answered_by + " gave " +
+                                                            std::to_string(*answer) + ctx);
                 FUZZ_CHECK(!infeasible_by, who + " solved it, " + infeasible_by.value_or("") +
                                                " said infeasible" + ctx);
                 FUZZ_CHECK(r.lower_bound == r.soc, who + " lower bound != soc" + ctx);
-                FUZZ_CHECK(static_cast<int>(r.plan.size()) == inst.num_agents(), who + " plan size");
+                FUZZ_CHECK(static_cast<int>(r.plan.size()) == inst.num_agents(),
+                           who + " plan size");
                 const mapfv::Report report = validate_result(inst, r);
-                FUZZ_CHECK(report.valid(), who + " plan rejected: " + first_violation(report) + ctx);
+                FUZZ_CHECK(report.valid(),
+                           who + " plan rejected: " + first_violation(report) + ctx);
                 answer = r.soc;
                 answered_by = v;
                 if (!wrote) {
-                    for (PlanFormat f :
-                         {PlanFormat::kJson, PlanFormat::kLacam, PlanFormat::kCbsh, PlanFormat::kTracker})
+                    for (PlanFormat f : {PlanFormat::kJson, PlanFormat::kLacam, PlanFormat::kCbsh,
+                                         PlanFormat::kTracker})
                         check_written_plan(inst, r, f, ctx);
                     wrote = true;
                 }
                 break;
             }
             case SolveStatus::kInfeasible:
-                FUZZ_CHECK(!known, who + " but the oracle finds soc " + std::to_string(oracle.soc) + ctx);
+                FUZZ_CHECK(!known,
+                           who + " but the oracle finds soc " + std::to_string(oracle.soc) + ctx);
                 FUZZ_CHECK(!answer, who + " but " + answered_by + " solved it" + ctx);
                 FUZZ_CHECK(r.plan.empty(), who + " with a plan");
                 infeasible_by = v;

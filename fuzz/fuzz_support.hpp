@@ -26,15 +26,15 @@ namespace hocbs::fuzz {
 }
 
 // FUZZ_CHECK(condition, detail-string-expression): the property every harness asserts.
-#define FUZZ_CHECK(cond, detail)                                                  \
-    do {                                                                          \
+#define FUZZ_CHECK(cond, detail)                                                          \
+    do {                                                                                  \
         if (!(cond)) ::hocbs::fuzz::property_failed(#cond, (detail), __FILE__, __LINE__); \
     } while (false)
 
 // Consumes fuzz bytes from the front; past the end every read returns 0, so any input
 // decodes to something.
 class Bytes {
-public:
+  public:
     Bytes(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
 
     std::uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
@@ -58,7 +58,7 @@ public:
         return {reinterpret_cast<const char*>(data_) + (pos_ < size_ ? pos_ : size_), remaining()};
     }
 
-private:
+  private:
     const std::uint8_t* data_;
     std::size_t size_;
     std::size_t pos_ = 0;
@@ -84,9 +84,9 @@ void check_input_error(const Error& e, std::string_view text, const std::string&
     const std::size_t line = static_cast<std::size_t>(e.line());
     FUZZ_CHECK(!e.message().empty(), std::string("empty message: ") + e.what());
     FUZZ_CHECK(e.file() == file, std::string("wrong file in: ") + e.what());
-    FUZZ_CHECK(line <= count_lines(text) + 1,
-               std::string("line past the end (") + std::to_string(count_lines(text)) +
-                   " lines): " + e.what());
+    FUZZ_CHECK(line <= count_lines(text) + 1, std::string("line past the end (") +
+                                                  std::to_string(count_lines(text)) +
+                                                  " lines): " + e.what());
     const std::string expected = line > 0 ? file + ":" + std::to_string(line) + ": " + e.message()
                                           : file + ": " + e.message();
     FUZZ_CHECK(expected == e.what(), std::string("what() is not FILE:LINE: message: ") + e.what());

@@ -60,7 +60,8 @@ void check_instance(const Instance& inst, int agents, const std::string& ctx) {
     std::set<Cell> s, t;
     const std::vector<int> label = components(g);
     for (int a = 0; a < agents; ++a) {
-        FUZZ_CHECK(g.is_free(inst.starts[a]) && g.is_free(inst.goals[a]), "start/goal not free" + ctx);
+        FUZZ_CHECK(g.is_free(inst.starts[a]) && g.is_free(inst.goals[a]),
+                   "start/goal not free" + ctx);
         FUZZ_CHECK(s.insert(inst.starts[a]).second, "duplicate start" + ctx);
         FUZZ_CHECK(t.insert(inst.goals[a]).second, "duplicate goal" + ctx);
         FUZZ_CHECK(inst.starts[a] != inst.goals[a], "agent at its own goal" + ctx);
@@ -82,7 +83,8 @@ void check_instance(const Instance& inst, int agents, const std::string& ctx) {
             back.goals.push_back(back.grid.cell(r.goal));
         }
     } catch (const InputError& e) {
-        FUZZ_CHECK(false, std::string("a generated instance does not read back: ") + e.what() + ctx);
+        FUZZ_CHECK(false,
+                   std::string("a generated instance does not read back: ") + e.what() + ctx);
     }
     FUZZ_CHECK(back.grid == g && back.starts == inst.starts && back.goals == inst.goals,
                "the write/read round trip changed the instance" + ctx);
@@ -94,12 +96,14 @@ void check_instance(const Instance& inst, int agents, const std::string& ctx) {
             mapfv::parse_scen(scen_out.str(), "gen.scen", mg, static_cast<std::size_t>(agents));
         for (int a = 0; a < agents; ++a) {
             const Point p = g.point(inst.starts[a]), q = g.point(inst.goals[a]);
-            FUZZ_CHECK(mi.starts[a] == (mapfv::Cell{p.x, p.y}) && mi.goals[a] == (mapfv::Cell{q.x, q.y}),
-                       "mapfv reads other agents" + ctx);
+            FUZZ_CHECK(
+                mi.starts[a] == (mapfv::Cell{p.x, p.y}) && mi.goals[a] == (mapfv::Cell{q.x, q.y}),
+                "mapfv reads other agents" + ctx);
         }
         for (int y = 0; y < g.height(); ++y)
             for (int x = 0; x < g.width(); ++x)
-                FUZZ_CHECK(mg.passable({x, y}) == g.is_free(Point{x, y}), "mapfv reads another grid" + ctx);
+                FUZZ_CHECK(mg.passable({x, y}) == g.is_free(Point{x, y}),
+                           "mapfv reads another grid" + ctx);
         FUZZ_CHECK(mapfv::write_scen(mi, "gen.map") == scen_out.str(),
                    "the two scen writers differ:\n" + scen_out.str() + "---\n" +
                        mapfv::write_scen(mi, "gen.map"));
@@ -117,7 +121,8 @@ void check_name(const std::string& name) {
 // Runs one generator twice (determinism) and checks the instance; returns false if the
 // parameters were rejected (std::invalid_argument).
 template <class Params, class Generate>
-bool run(const Params& p, std::uint64_t seed, int agents, Generate generate, const std::string& ctx) {
+bool run(const Params& p, std::uint64_t seed, int agents, Generate generate,
+         const std::string& ctx) {
     Instance a;
     try {
         a = generate(p, seed);
@@ -148,14 +153,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const int percent = bytes.in_range(-5, 105);
             p.obstacles = percent / 100.0;
             p.agents = bytes.in_range(-1, 60);
-            const std::string ctx = "\nrandom " + std::to_string(p.width) + "x" + std::to_string(p.height) +
-                                    " obstacles " + std::to_string(p.obstacles) + " agents " +
+            const std::string ctx = "\nrandom " + std::to_string(p.width) + "x" +
+                                    std::to_string(p.height) + " obstacles " +
+                                    std::to_string(p.obstacles) + " agents " +
                                     std::to_string(p.agents) + seed_s;
             const bool ok = run(p, seed, p.agents, gen::generate_random, ctx);
             if (ok) {
                 const Instance inst = gen::generate_random(p, seed);
                 const int cells = p.width * p.height;
-                FUZZ_CHECK(inst.grid.width() == p.width && inst.grid.height() == p.height, "size" + ctx);
+                FUZZ_CHECK(inst.grid.width() == p.width && inst.grid.height() == p.height,
+                           "size" + ctx);
                 // round(ratio x cells) with halves up, in integers (generators.hpp).
                 FUZZ_CHECK(cells - inst.grid.num_free() == (percent * cells + 50) / 100,
                            "not round(ratio x cells) obstacles" + ctx);
@@ -173,15 +180,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             p.width = bytes.in_range(-1, 40);
             p.height = bytes.in_range(-1, 40);
             p.agents = bytes.in_range(-1, 60);
-            const std::string ctx = "\nempty " + std::to_string(p.width) + "x" + std::to_string(p.height) +
-                                    " agents " + std::to_string(p.agents) + seed_s;
+            const std::string ctx = "\nempty " + std::to_string(p.width) + "x" +
+                                    std::to_string(p.height) + " agents " +
+                                    std::to_string(p.agents) + seed_s;
             const bool fits = p.width >= 1 && p.height >= 1 && p.agents >= 1 &&
                               p.agents + 1 <= p.width * p.height;
             const bool ok = run(p, seed, p.agents, gen::generate_empty, ctx);
-            FUZZ_CHECK(ok == fits, std::string(ok ? "accepted" : "rejected") + " empty parameters" + ctx);
+            FUZZ_CHECK(ok == fits,
+                       std::string(ok ? "accepted" : "rejected") + " empty parameters" + ctx);
             if (ok) {
                 const Instance inst = gen::generate_empty(p, seed);
-                FUZZ_CHECK(inst.grid.num_free() == p.width * p.height, "obstacles on an empty grid" + ctx);
+                FUZZ_CHECK(inst.grid.num_free() == p.width * p.height,
+                           "obstacles on an empty grid" + ctx);
             }
             break;
         }
@@ -195,10 +205,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             p.aisle = bytes.in_range(0, 3);
             p.agents = bytes.in_range(-1, 40);
             const std::string ctx =
-                "\nwarehouse w" + std::to_string(p.side_columns) + " c" + std::to_string(p.shelf_columns) +
-                " r" + std::to_string(p.shelf_rows) + " l" + std::to_string(p.shelf_length) + " d" +
-                std::to_string(p.shelf_depth) + " a" + std::to_string(p.aisle) + " agents " +
-                std::to_string(p.agents) + seed_s;
+                "\nwarehouse w" + std::to_string(p.side_columns) + " c" +
+                std::to_string(p.shelf_columns) + " r" + std::to_string(p.shelf_rows) + " l" +
+                std::to_string(p.shelf_length) + " d" + std::to_string(p.shelf_depth) + " a" +
+                std::to_string(p.aisle) + " agents " + std::to_string(p.agents) + seed_s;
             const bool sizes = p.side_columns >= 1 && p.shelf_columns >= 1 && p.shelf_rows >= 1 &&
                                p.shelf_length >= 1 && p.shelf_depth >= 1 && p.aisle >= 1;
             const int width = 2 * p.side_columns + p.shelf_columns * p.shelf_length +
@@ -206,14 +216,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const int height = p.aisle + p.shelf_rows * (p.shelf_depth + p.aisle);
             const bool fits = sizes && p.agents >= 1 && p.agents <= 2 * p.side_columns * height;
             const bool ok = run(p, seed, p.agents, gen::generate_warehouse, ctx);
-            FUZZ_CHECK(ok == fits, std::string(ok ? "accepted" : "rejected") + " warehouse parameters" + ctx);
+            FUZZ_CHECK(ok == fits,
+                       std::string(ok ? "accepted" : "rejected") + " warehouse parameters" + ctx);
             if (ok) {
                 const Instance inst = gen::generate_warehouse(p, seed);
-                FUZZ_CHECK(inst.grid.width() == width && inst.grid.height() == height, "warehouse size" + ctx);
+                FUZZ_CHECK(inst.grid.width() == width && inst.grid.height() == height,
+                           "warehouse size" + ctx);
                 for (int a = 0; a < p.agents; ++a) {
-                    const int sx = inst.grid.point(inst.starts[a]).x, gx = inst.grid.point(inst.goals[a]).x;
+                    const int sx = inst.grid.point(inst.starts[a]).x,
+                              gx = inst.grid.point(inst.goals[a]).x;
                     const bool s_left = sx < p.side_columns, g_left = gx < p.side_columns;
-                    const bool s_right = sx >= width - p.side_columns, g_right = gx >= width - p.side_columns;
+                    const bool s_right = sx >= width - p.side_columns,
+                               g_right = gx >= width - p.side_columns;
                     FUZZ_CHECK((s_left && g_right) || (s_right && g_left),
                                "a warehouse agent does not cross between the side columns" + ctx);
                 }
@@ -230,19 +244,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const std::string ctx = "\ncorridor length " + std::to_string(p.length) + " every " +
                                     std::to_string(p.pocket_every) + " depth " +
                                     std::to_string(p.pocket_depth) + " zone " +
-                                    std::to_string(p.end_zone) + " agents " + std::to_string(p.agents) +
-                                    seed_s;
+                                    std::to_string(p.end_zone) + " agents " +
+                                    std::to_string(p.agents) + seed_s;
             const bool ok = run(p, seed, p.agents, gen::generate_corridor, ctx);
             if (ok) {
                 const Instance inst = gen::generate_corridor(p, seed);
-                FUZZ_CHECK(inst.grid.width() == p.length && inst.grid.height() == 2 * p.pocket_depth + 1,
-                           "corridor size" + ctx);
+                FUZZ_CHECK(
+                    inst.grid.width() == p.length && inst.grid.height() == 2 * p.pocket_depth + 1,
+                    "corridor size" + ctx);
                 for (int x = 0; x < p.length; ++x)
-                    FUZZ_CHECK(inst.grid.is_free(Point{x, p.pocket_depth}), "the corridor is blocked" + ctx);
+                    FUZZ_CHECK(inst.grid.is_free(Point{x, p.pocket_depth}),
+                               "the corridor is blocked" + ctx);
                 // Even agents go left to right, odd ones right to left.
                 for (int a = 0; a < p.agents; ++a) {
-                    const int sx = inst.grid.point(inst.starts[a]).x, gx = inst.grid.point(inst.goals[a]).x;
-                    FUZZ_CHECK(a % 2 == 0 ? sx < gx : sx > gx, "a corridor agent goes the wrong way" + ctx);
+                    const int sx = inst.grid.point(inst.starts[a]).x,
+                              gx = inst.grid.point(inst.goals[a]).x;
+                    FUZZ_CHECK(a % 2 == 0 ? sx < gx : sx > gx,
+                               "a corridor agent goes the wrong way" + ctx);
                 }
             }
             break;

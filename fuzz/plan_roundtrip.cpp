@@ -113,8 +113,8 @@ void check_round_trip(const Plan& plan, PlanFormat format, bool flip) {
     }
     FUZZ_CHECK(again.format == format, "read back in another format");
     FUZZ_CHECK(mapfv::same_motion(plan.paths, again.paths),
-               "the motion changed through " + fname + ":\n" + show(plan.paths) + "--- became ---\n" +
-                   show(again.paths) + "--- written ---\n" + text);
+               "the motion changed through " + fname + ":\n" + show(plan.paths) +
+                   "--- became ---\n" + show(again.paths) + "--- written ---\n" + text);
     // Format detection recognises the writer's output (unless it is blank: a Tracker
     // plan where nobody moves).
     if (text.find_first_not_of(" \t\r\n") != std::string::npos) {
@@ -138,7 +138,8 @@ void check_round_trip(const Plan& plan, PlanFormat format, bool flip) {
     }
     if (format == PlanFormat::lacam) {
         FUZZ_CHECK(again.soc == plan.soc.value_or(soc), "lacam changed the soc");
-        FUZZ_CHECK(again.makespan == plan.makespan.value_or(makespan), "lacam changed the makespan");
+        FUZZ_CHECK(again.makespan == plan.makespan.value_or(makespan),
+                   "lacam changed the makespan");
         FUZZ_CHECK(again.status == std::string(plan.paths.empty() ? "unsolved" : "solved"),
                    "lacam solved= does not say whether there are paths");
     }
@@ -196,7 +197,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t cells = 0;
     for (const Path& p : plan.paths) cells += p.size();
     if (cells > 100'000) return 0;
-    for (PlanFormat f : {PlanFormat::json, PlanFormat::lacam, PlanFormat::cbsh, PlanFormat::tracker})
+    for (PlanFormat f :
+         {PlanFormat::json, PlanFormat::lacam, PlanFormat::cbsh, PlanFormat::tracker})
         check_round_trip(plan, f, options.flip_up_down);
     return 0;
 }

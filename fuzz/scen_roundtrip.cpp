@@ -129,9 +129,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             FUZZ_CHECK(written[a].map_name == "fixed.map" && written[a].bucket == 0,
                        "write_scen name/bucket");
             const int d = dist.start_distance(a);
-            FUZZ_CHECK(written[a].optimal_length ==
-                           (d >= hocbs::DistanceTable::kUnreachable ? 0 : d),
-                       "write_scen column 9 is not the BFS distance");
+            FUZZ_CHECK(
+                written[a].optimal_length == (d >= hocbs::DistanceTable::kUnreachable ? 0 : d),
+                "write_scen column 9 is not the BFS distance");
         }
     }
 

@@ -66,11 +66,14 @@ Reference reference_check(const mapfv::Instance& inst, const mapfv::Plan& plan,
         return r;
     }
     for (std::size_t i = 0; i < k; ++i) {
-        if (P[i].empty()) note(ViolationKind::start, std::nullopt);
-        else if (P[i][0] != inst.starts[i]) note(ViolationKind::start, 0);
+        if (P[i].empty())
+            note(ViolationKind::start, std::nullopt);
+        else if (P[i][0] != inst.starts[i])
+            note(ViolationKind::start, 0);
     }
     for (std::size_t i = 0; i < k; ++i)
-        if (!P[i].empty() && P[i].back() != inst.goals[i]) note(ViolationKind::goal, P[i].size() - 1);
+        if (!P[i].empty() && P[i].back() != inst.goals[i])
+            note(ViolationKind::goal, P[i].size() - 1);
     // Costs: the first time after which the path stays at its goal.
     bool all = true;
     std::int64_t soc = 0, makespan = 0;
@@ -81,7 +84,8 @@ Reference reference_check(const mapfv::Instance& inst, const mapfv::Plan& plan,
             while (c > 0 && P[i][static_cast<std::size_t>(c) - 1] == inst.goals[i]) --c;
         }
         r.costs.push_back(c);
-        if (c < 0) all = false;
+        if (c < 0)
+            all = false;
         else {
             soc += c;
             makespan = std::max(makespan, c);
@@ -100,8 +104,10 @@ Reference reference_check(const mapfv::Instance& inst, const mapfv::Plan& plan,
         for (std::size_t i = 0; i < k; ++i) {
             if (!active(i)) continue;
             const Cell c = P[i][t];
-            if (!g.in_bounds(c)) kinds.insert(ViolationKind::bounds);
-            else if (g.blocked(c)) kinds.insert(ViolationKind::obstacle);
+            if (!g.in_bounds(c))
+                kinds.insert(ViolationKind::bounds);
+            else if (g.blocked(c))
+                kinds.insert(ViolationKind::obstacle);
             if (t > 0 && std::llabs(static_cast<long long>(c.x) - P[i][t - 1].x) +
                                  std::llabs(static_cast<long long>(c.y) - P[i][t - 1].y) >
                              1)
@@ -122,8 +128,10 @@ Reference reference_check(const mapfv::Instance& inst, const mapfv::Plan& plan,
                 if (u == v || !g.in_bounds(u) || !g.in_bounds(v)) continue;
                 for (std::size_t j = 0; j < k; ++j) {
                     if (j == i || !active(j) || P[j][t - 1] != v) continue;
-                    if (P[j][t] == u) kinds.insert(ViolationKind::edge);
-                    else if (P[j][t] != v) leader[i] = j;
+                    if (P[j][t] == u)
+                        kinds.insert(ViolationKind::edge);
+                    else if (P[j][t] != v)
+                        leader[i] = j;
                 }
             }
             if (watch && !leader.empty()) {
@@ -206,22 +214,35 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             Cell c = p.empty() ? inst.starts[a] : p.back();
             const int op = bytes.byte() % 8;
             switch (op) {
-                case 0: break;
-                case 1: --c.x; break;
-                case 2: ++c.x; break;
-                case 3: --c.y; break;
-                case 4: ++c.y; break;
+                case 0:
+                    break;
+                case 1:
+                    --c.x;
+                    break;
+                case 2:
+                    ++c.x;
+                    break;
+                case 3:
+                    --c.y;
+                    break;
+                case 4:
+                    ++c.y;
+                    break;
                 case 5: {  // one step towards the goal, x first
                     const Cell goal = inst.goals[a];
-                    if (c.x != goal.x) c.x += goal.x > c.x ? 1 : -1;
-                    else if (c.y != goal.y) c.y += goal.y > c.y ? 1 : -1;
+                    if (c.x != goal.x)
+                        c.x += goal.x > c.x ? 1 : -1;
+                    else if (c.y != goal.y)
+                        c.y += goal.y > c.y ? 1 : -1;
                     break;
                 }
                 case 6: {  // anywhere, also just off the map
                     c = {bytes.in_range(-1, g.width()), bytes.in_range(-1, g.height())};
                     break;
                 }
-                default: c = inst.goals[a]; break;
+                default:
+                    c = inst.goals[a];
+                    break;
             }
             p.push_back(c);
         }
@@ -233,20 +254,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const mapfv::Report all = mapfv::check_plan(inst, plan, options);
     const std::string ctx = show(plan, all);
     FUZZ_CHECK(all.valid() == ref.valid, "verdicts differ (reference says " +
-                                             std::string(ref.valid ? "valid" : "invalid") + ")\n" + ctx);
+                                             std::string(ref.valid ? "valid" : "invalid") + ")\n" +
+                                             ctx);
     FUZZ_CHECK(!all.truncated, "truncated with max_violations = 0\n" + ctx);
     if (!ref.valid) {
         const mapfv::Violation& v = all.violations.front();
-        FUZZ_CHECK(v.kind == *ref.first, "first violation is " + std::string(mapfv::to_string(v.kind)) +
-                                             ", reference " + std::string(mapfv::to_string(*ref.first)) +
-                                             "\n" + ctx);
+        FUZZ_CHECK(v.kind == *ref.first,
+                   "first violation is " + std::string(mapfv::to_string(v.kind)) + ", reference " +
+                       std::string(mapfv::to_string(*ref.first)) + "\n" + ctx);
         if (ref.first_time && (v.kind != ViolationKind::start && v.kind != ViolationKind::goal))
             FUZZ_CHECK(v.time == ref.first_time, "first violation at another time\n" + ctx);
         for (std::size_t i = 1; i < all.violations.size(); ++i) {
             const auto& a = all.violations[i - 1];
             const auto& b = all.violations[i];
-            const bool step_a = a.kind >= ViolationKind::bounds && a.kind <= ViolationKind::rotation;
-            const bool step_b = b.kind >= ViolationKind::bounds && b.kind <= ViolationKind::rotation;
+            const bool step_a =
+                a.kind >= ViolationKind::bounds && a.kind <= ViolationKind::rotation;
+            const bool step_b =
+                b.kind >= ViolationKind::bounds && b.kind <= ViolationKind::rotation;
             if (step_a && step_b)
                 FUZZ_CHECK(*a.time < *b.time || (*a.time == *b.time && a.kind <= b.kind),
                            "step violations out of order\n" + ctx);
@@ -260,14 +284,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             std::string want, got;
             for (auto k : ref.kinds_at_first_step) want += std::string(mapfv::to_string(k)) + " ";
             for (auto k : kinds) got += std::string(mapfv::to_string(k)) + " ";
-            FUZZ_CHECK(kinds == ref.kinds_at_first_step, "at t=" + std::to_string(*ref.first_step) +
-                                                             " the checker reports {" + got +
-                                                             "}, the reference {" + want + "}\n" + ctx);
+            FUZZ_CHECK(kinds == ref.kinds_at_first_step,
+                       "at t=" + std::to_string(*ref.first_step) + " the checker reports {" + got +
+                           "}, the reference {" + want + "}\n" + ctx);
         }
     }
     if (plan.paths.size() == inst.starts.size()) {
         FUZZ_CHECK(all.costs == ref.costs, "per-agent costs differ\n" + ctx);
-        FUZZ_CHECK(all.soc == ref.soc && all.makespan == ref.makespan, "soc/makespan differ\n" + ctx);
+        FUZZ_CHECK(all.soc == ref.soc && all.makespan == ref.makespan,
+                   "soc/makespan differ\n" + ctx);
     }
     for (const auto& v : all.violations) {
         FUZZ_CHECK(!v.message.empty(), "a violation without a message");
@@ -284,9 +309,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Found by this harness: a report cut at the limit after a start/goal
         // violation, or after the only one of the last time step, was not marked
         // truncated (fixed in validator/src/check.cpp; regression: truncated-flag).
-        FUZZ_CHECK(all.violations.size() == 1 || first.truncated,
-                   "more violations exist but the one-violation report is not marked truncated\n" +
-                       ctx);
+        FUZZ_CHECK(
+            all.violations.size() == 1 || first.truncated,
+            "more violations exist but the one-violation report is not marked truncated\n" + ctx);
     }
     return 0;
 }

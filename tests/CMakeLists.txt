@@ -135,5 +135,6 @@ add_subdirectory(bench)
 add_subdirectory(audit)
 add_subdirectory(render)
 add_subdirectory(layers)
+add_subdirectory(format)
 
 hocbs_label_cli_tests()

@@ -26,7 +26,8 @@ struct Args {
 // A whole-number option in [min, max], checked on its text (mapf-validate's rule: no
 // wraparound of "-1", no clamping of 10^23).
 CLI::Validator whole_in(std::uint64_t min, std::uint64_t max, const std::string& unit) {
-    const std::string words = "a whole number of " + unit + " from " + std::to_string(min) + " to " + std::to_string(max);
+    const std::string words =
+        "a whole number of " + unit + " from " + std::to_string(min) + " to " + std::to_string(max);
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             std::string_view s = text;
@@ -35,19 +36,21 @@ CLI::Validator whole_in(std::uint64_t min, std::uint64_t max, const std::string&
             if (!s.empty() && s.front() == '+') s.remove_prefix(1);
             std::uint64_t v = 0;
             const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-            const bool ok = !s.empty() && ec == std::errc() && ptr == s.data() + s.size() && v >= min && v <= max;
+            const bool ok = !s.empty() && ec == std::errc() && ptr == s.data() + s.size() &&
+                            v >= min && v <= max;
             return ok ? "" : "expected " + words + ", got '" + text.substr(0, 40) + "'";
         },
         "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
 }
 
 void print_stats(std::ostream& out, const mapfv::cert::CertifyStats& s, double seconds) {
-    out << "stats: " << s.trees << " trees, " << s.nodes << " nodes (" << s.frontier << " frontier), "
-        << s.cost_searches << " cost searches, " << s.memo_hits << " memo hits, " << s.witness_reuses
-        << " costs kept by their paths, " << s.arrival_searches << " earliest-arrival searches, " << s.bfs
-        << " BFS, " << s.mdds << " MDDs, " << s.pair_tests << " pair tests (" << s.pair_memo_hits << " memoised), "
-        << s.covers << " vertex covers (" << s.inexact_covers << " bounded, " << s.cover_work
-        << " work), " << s.work << " work units, " << seconds << " s\n";
+    out << "stats: " << s.trees << " trees, " << s.nodes << " nodes (" << s.frontier
+        << " frontier), " << s.cost_searches << " cost searches, " << s.memo_hits << " memo hits, "
+        << s.witness_reuses << " costs kept by their paths, " << s.arrival_searches
+        << " earliest-arrival searches, " << s.bfs << " BFS, " << s.mdds << " MDDs, "
+        << s.pair_tests << " pair tests (" << s.pair_memo_hits << " memoised), " << s.covers
+        << " vertex covers (" << s.inexact_covers << " bounded, " << s.cover_work << " work), "
+        << s.work << " work units, " << seconds << " s\n";
 }
 
 }  // namespace
@@ -55,28 +58,35 @@ void print_stats(std::ostream& out, const mapfv::cert::CertifyStats& s, double s
 int main(int argc, char** argv) {
     Args args;
     CLI::App app{
-        "mapf-certify: check a hocbs certificate (docs/certificates.md): a constraint tree that proves the "
+        "mapf-certify: check a hocbs certificate (docs/certificates.md): a constraint tree that "
+        "proves the "
         "optimal sum of costs of a MovingAI instance, or a lower bound on it.\n"
         "Prints 'verified: optimal SOC N', 'verified: SOC >= L' or 'rejected: <the first flaw>'.\n"
         "Exit codes: 0 verified, 1 rejected, 2 unreadable input."};
     app.add_option("-m,--map", args.map, "MovingAI .map file")->required();
-    app.add_option("-a,--scen", args.scen, "MovingAI .scen file (the first k rows are the agents)")->required();
-    app.add_option("-k,--agents", args.k, "number of agents")->required()->check(whole_in(1, 10'000'000, "agents"));
+    app.add_option("-a,--scen", args.scen, "MovingAI .scen file (the first k rows are the agents)")
+        ->required();
+    app.add_option("-k,--agents", args.k, "number of agents")
+        ->required()
+        ->check(whole_in(1, 10'000'000, "agents"));
     app.add_option("certificate", args.certificate, "the certificate (JSON Lines)")->required();
     app.add_flag("--json", args.json, "print the verdict as one JSON object");
     app.add_flag("--stats", args.stats, "also print what the check computed, and its time");
-    app.add_option("--blocked", args.blocked,
-                   "require the certificate's blocked map characters to be exactly these (e.g. @OTW)")
+    app.add_option(
+           "--blocked", args.blocked,
+           "require the certificate's blocked map characters to be exactly these (e.g. @OTW)")
         ->check([](const std::string& s) -> std::string {
             for (char c : s)
-                if (std::string("@OTWGS").find(c) == std::string::npos) return std::string("'") + c + "' is not among @OTWGS";
+                if (std::string("@OTWGS").find(c) == std::string::npos)
+                    return std::string("'") + c + "' is not among @OTWGS";
             return "";
         });
     app.add_option("--max-time", args.options.max_time,
                    "refuse certificates whose constraints name later times")
         ->check(whole_in(1, std::uint64_t{1} << 30, "time steps"))
         ->capture_default_str();
-    app.add_option("--max-work", args.options.max_work, "refuse certificates needing more work units in total")
+    app.add_option("--max-work", args.options.max_work,
+                   "refuse certificates needing more work units in total")
         ->check(whole_in(1, std::uint64_t{1} << 50, "work units"))
         ->capture_default_str();
     app.add_option("--max-search-work", args.options.max_work_per_search,
@@ -97,7 +107,8 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         const mapfv::cert::CertifyResult r =
             mapfv::cert::certify_files(args.certificate, args.map, args.scen, args.k, args.options);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (args.json) {
             std::cout << mapfv::cert::result_to_json(r) << "\n";
         } else {

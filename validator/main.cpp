@@ -35,8 +35,8 @@ struct Args {
 // so "-1" never wraps around and 10^23 never clamps. (hocbs has its own copy of this
 // rule in src/cli/numbers.cpp; the validator shares no code with the solver.)
 CLI::Validator whole_in(std::uint64_t min, std::uint64_t max, const std::string& unit) {
-    const std::string words =
-        "a whole number" + (unit.empty() ? "" : " of " + unit) + " from " + std::to_string(min) + " to " + std::to_string(max);
+    const std::string words = "a whole number" + (unit.empty() ? "" : " of " + unit) + " from " +
+                              std::to_string(min) + " to " + std::to_string(max);
     return CLI::Validator(
         [=](std::string& text) -> std::string {
             std::string_view s = text;
@@ -45,7 +45,8 @@ CLI::Validator whole_in(std::uint64_t min, std::uint64_t max, const std::string&
             if (!s.empty() && s.front() == '+') s.remove_prefix(1);
             std::uint64_t v = 0;
             const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-            const bool ok = !s.empty() && ec == std::errc() && ptr == s.data() + s.size() && v >= min && v <= max;
+            const bool ok = !s.empty() && ec == std::errc() && ptr == s.data() + s.size() &&
+                            v >= min && v <= max;
             return ok ? "" : "expected " + words + ", got '" + text.substr(0, 40) + "'";
         },
         "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");

@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "audit/command_template.hpp"
 #include "audit/validation.hpp"
 #include "ct/proof_log.hpp"
-#include "audit/command_template.hpp"
 #include "io/text_files.hpp"
 #include "process/subprocess.hpp"
 
@@ -50,8 +50,8 @@ struct Judged {
     std::exception_ptr error;   // something outside the solvers threw
 };
 
-Judged judge(const std::vector<std::pair<std::string, Solver>>& solvers, const AuditOptions& options,
-             std::size_t index) {
+Judged judge(const std::vector<std::pair<std::string, Solver>>& solvers,
+             const AuditOptions& options, std::size_t index) {
     Judged j;
     try {
         j.tc = tiny_case(options.seed, index, options.limits);
@@ -61,8 +61,8 @@ Judged judge(const std::vector<std::pair<std::string, Solver>>& solvers, const A
             return j;
         }
         for (const auto& solver : solvers)
-            j.checks.push_back(check_answer(j.tc.instance, ask(solver.second, j.tc.instance), oracle,
-                                            options.expectation));
+            j.checks.push_back(check_answer(j.tc.instance, ask(solver.second, j.tc.instance),
+                                            oracle, options.expectation));
     } catch (...) {
         j.error = std::current_exception();
     }
@@ -75,7 +75,8 @@ Judged judge(const std::vector<std::pair<std::string, Solver>>& solvers, const A
 // returns false. Exceptions from `make` must be caught in
 // it (they are part of its result).
 template <class R>
-void in_order(int jobs, const std::function<bool(std::size_t)>& may_start, const std::function<R(std::size_t)>& make,
+void in_order(int jobs, const std::function<bool(std::size_t)>& may_start,
+              const std::function<R(std::size_t)>& make,
               const std::function<bool(std::size_t, R&&)>& take) {
     if (jobs <= 1) {
         for (std::size_t i = 0; may_start(i); ++i)
@@ -135,7 +136,8 @@ AuditReport audit_solver(const Solver& solver, const AuditOptions& options) {
     return audit_solvers({{"solver", solver}}, options);
 }
 
-AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& solvers, const AuditOptions& options) {
+AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& solvers,
+                          const AuditOptions& options) {
     const auto started = std::chrono::steady_clock::now();
     AuditReport report;
     report.asked = options.count;
@@ -167,7 +169,8 @@ AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& sol
             report.skipped += solvers.size();
         }
         const std::string digest = instance_digest(j.tc.instance);
-        auto record = [&](const std::string& name, Verdict v, const std::string& message, const Check* c) {
+        auto record = [&](const std::string& name, Verdict v, const std::string& message,
+                          const Check* c) {
             CaseResult r;
             r.seed = j.tc.seed;
             r.index = j.tc.index;
@@ -180,7 +183,8 @@ AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& sol
             r.verdict = v;
             r.message = message;
             if (c) {
-                if (c->answer.kind == Answer::Kind::kPlan && c->report.valid()) r.soc = c->report.soc;
+                if (c->answer.kind == Answer::Kind::kPlan && c->report.valid())
+                    r.soc = c->report.soc;
                 if (c->oracle.status == mapfv::OracleStatus::optimal) r.optimum = c->oracle.soc;
                 r.runtime_s = c->answer.runtime_s;
             }
@@ -188,16 +192,25 @@ AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& sol
         };
         if (j.skipped_infeasible)
             for (const auto& s : solvers)
-                record(s.first, Verdict::kSkipped, "no solution (skipped: feasible instances only)", nullptr);
+                record(s.first, Verdict::kSkipped, "no solution (skipped: feasible instances only)",
+                       nullptr);
         for (std::size_t s = 0; s < j.checks.size(); ++s) {
             Check& check = j.checks[s];
             const std::string& name = solvers[s].first;
             record(name, check.verdict, check.message, &check);
             switch (check.verdict) {
-                case Verdict::kPassed: ++report.passed; break;
-                case Verdict::kTimeout: ++report.timeouts; break;
-                case Verdict::kSkipped: ++report.skipped; break;
-                default: ++report.failures; break;
+                case Verdict::kPassed:
+                    ++report.passed;
+                    break;
+                case Verdict::kTimeout:
+                    ++report.timeouts;
+                    break;
+                case Verdict::kSkipped:
+                    ++report.skipped;
+                    break;
+                default:
+                    ++report.failures;
+                    break;
             }
             if (!is_failure(check.verdict)) continue;
             failed = true;
@@ -230,7 +243,8 @@ AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& sol
         return true;
     };
     in_order<Judged>(
-        std::max(1, options.jobs), may_start, [&](std::size_t i) { return judge(solvers, options, i); }, take);
+        std::max(1, options.jobs), may_start,
+        [&](std::size_t i) { return judge(solvers, options, i); }, take);
     if (error) std::rethrow_exception(error);
     report.checking_s = seconds_since(started);
 
@@ -246,8 +260,8 @@ AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& sol
             const ShrinkResult sr = shrink(
                 ce.original.instance,
                 [&](const Instance& candidate) {
-                    Check cc = check_answer(candidate, ask(*solver, candidate), run_oracle(candidate),
-                                            options.expectation);
+                    Check cc = check_answer(candidate, ask(*solver, candidate),
+                                            run_oracle(candidate), options.expectation);
                     progress.done = static_cast<std::size_t>(++attempts);
                     notify();
                     if (cc.verdict != wanted) return false;
@@ -274,7 +288,8 @@ std::string AuditReport::describe() const {
     std::ostringstream out;
     out << tried;
     if (tried != asked && !stopped_at_failure) out << " of " << asked;
-    out << " instances: " << passed << " passed, " << timeouts << " timeouts, " << skipped << " skipped";
+    out << " instances: " << passed << " passed, " << timeouts << " timeouts, " << skipped
+        << " skipped";
     if (skipped_infeasible > 0) out << " (" << skipped_infeasible << " without solution)";
     out << ", " << failures << " failed";
     if (!failures_by_class.empty()) {
@@ -296,7 +311,8 @@ std::string AuditReport::describe() const {
     if (const std::string why = nothing_checked(); !why.empty()) out << why << '\n';
     for (const Counterexample& c : counterexamples) {
         const InstanceSize s = size_of(c.instance);
-        out << "FAILED: " << c.solver << ": " << to_string(c.check.verdict) << ": " << c.check.message << '\n'
+        out << "FAILED: " << c.solver << ": " << to_string(c.check.verdict) << ": "
+            << c.check.message << '\n'
             << "first on case " << c.original.index << " of seed " << c.original.seed << " ("
             << to_string(c.original.kind) << ", " << c.original.instance.num_agents()
             << (c.original.instance.num_agents() == 1 ? " agent" : " agents") << " on "
@@ -304,8 +320,8 @@ std::string AuditReport::describe() const {
         if (c.occurrences > 1) out << ", " << c.occurrences << " cases in all";
         out << "; shrunk in " << c.shrink_attempts << " attempts to " << s.agents << " agent"
             << (s.agents == 1 ? "" : "s") << " on " << s.free_cells
-            << (s.free_cells == 1 ? " free cell (" : " free cells (") << c.instance.grid.width() << "x"
-            << c.instance.grid.height() << "):\n"
+            << (s.free_cells == 1 ? " free cell (" : " free cells (") << c.instance.grid.width()
+            << "x" << c.instance.grid.height() << "):\n"
             << "--- counterexample.map ---\n"
             << map_text(c.instance) << "--- counterexample.scen ---\n"
             << scen_text(c.instance, "counterexample.map");
@@ -313,13 +329,16 @@ std::string AuditReport::describe() const {
     return out.str();
 }
 
-std::vector<fs::path> write_counterexample(const Counterexample& c, const fs::path& dir, const std::string& stem,
+std::vector<fs::path> write_counterexample(const Counterexample& c, const fs::path& dir,
+                                           const std::string& stem,
                                            const std::string& replay_hint) {
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) throw std::runtime_error(dir.string() + ": cannot create directory");
+    if (ec || !fs::is_directory(dir))
+        throw std::runtime_error(dir.string() + ": cannot create directory");
     const std::string plan_suffix = "." + c.check.answer.output_name;
-    const std::vector<std::string> suffixes = {".map", ".scen", plan_suffix, ".report.json", ".optimal.json", ".txt"};
+    const std::vector<std::string> suffixes = {".map",         ".scen",         plan_suffix,
+                                               ".report.json", ".optimal.json", ".txt"};
     std::string prefix;
     for (int n = 1;; ++n) {
         prefix = n == 1 ? stem : stem + "-" + std::to_string(n);
@@ -336,21 +355,27 @@ std::vector<fs::path> write_counterexample(const Counterexample& c, const fs::pa
     put(".map", map_text(c.instance));
     put(".scen", scen_text(c.instance, prefix + ".map"));
     const Answer& a = c.check.answer;
-    if (!a.raw_output.empty()) put(plan_suffix, a.raw_output);
-    else if (a.kind == Answer::Kind::kPlan) put(plan_suffix, mapfv::write_plan(a.plan, mapfv::PlanFormat::json));
-    if (a.kind == Answer::Kind::kPlan) put(".report.json", mapfv::report_to_json(c.check.report) + "\n");
+    if (!a.raw_output.empty())
+        put(plan_suffix, a.raw_output);
+    else if (a.kind == Answer::Kind::kPlan)
+        put(plan_suffix, mapfv::write_plan(a.plan, mapfv::PlanFormat::json));
+    if (a.kind == Answer::Kind::kPlan)
+        put(".report.json", mapfv::report_to_json(c.check.report) + "\n");
     if (c.check.oracle.status == mapfv::OracleStatus::optimal)
         put(".optimal.json", mapfv::write_plan(c.check.oracle.plan, mapfv::PlanFormat::json));
     std::ostringstream txt;
-    txt << "solver: " << c.solver << "\nverdict: " << to_string(c.check.verdict) << "\nwhat: " << c.check.message
-        << "\nagents: " << c.instance.num_agents() << "\nfree cells: " << c.instance.grid.num_free()
+    txt << "solver: " << c.solver << "\nverdict: " << to_string(c.check.verdict)
+        << "\nwhat: " << c.check.message << "\nagents: " << c.instance.num_agents()
+        << "\nfree cells: " << c.instance.grid.num_free()
         << "\noracle: " << mapfv::to_string(c.check.oracle.status);
-    if (c.check.oracle.status == mapfv::OracleStatus::optimal) txt << " (optimal SOC " << c.check.oracle.soc << ")";
+    if (c.check.oracle.status == mapfv::OracleStatus::optimal)
+        txt << " (optimal SOC " << c.check.oracle.soc << ")";
     txt << "\nfound on: case " << c.original.index << " of seed " << c.original.seed << " ("
-        << to_string(c.original.kind) << "), first failure: " << to_string(c.original_check.verdict) << ": "
-        << c.original_check.message << "\nshrunk: " << c.shrink_steps << " steps in " << c.shrink_attempts
-        << " attempts\n";
-    if (!replay_hint.empty()) txt << "replay: " << replace_all(replay_hint, "{prefix}", (dir / prefix).string()) << '\n';
+        << to_string(c.original.kind) << "), first failure: " << to_string(c.original_check.verdict)
+        << ": " << c.original_check.message << "\nshrunk: " << c.shrink_steps << " steps in "
+        << c.shrink_attempts << " attempts\n";
+    if (!replay_hint.empty())
+        txt << "replay: " << replace_all(replay_hint, "{prefix}", (dir / prefix).string()) << '\n';
     put(".txt", txt.str());
     return written;
 }

@@ -58,7 +58,7 @@ struct CaseResult {
     std::uint64_t seed = 0;
     std::size_t index = 0;  // the case number (case i of seed S is always the same instance)
     TinyKind kind = TinyKind::kGrid;
-    std::string digest;     // SHA-256 of the instance's .map and .scen text (hex, 16 digits)
+    std::string digest;  // SHA-256 of the instance's .map and .scen text (hex, 16 digits)
     int agents = 0, width = 0, height = 0;
     std::string solver;
     Verdict verdict = Verdict::kSkipped;  // passed, timeout, skipped or the failure class
@@ -72,8 +72,8 @@ struct Counterexample {
     std::string solver;  // which solver failed (the name given to audit_solvers)
     TinyCase original;   // the generated instance that failed first
     Check original_check;
-    Instance instance;   // the shrunk instance (== original.instance without shrinking)
-    Check check;         // the failure on `instance`
+    Instance instance;  // the shrunk instance (== original.instance without shrinking)
+    Check check;        // the failure on `instance`
     int shrink_attempts = 0;
     int shrink_steps = 0;
     std::size_t occurrences = 1;  // cases with this failure class (with keep_going)
@@ -100,7 +100,9 @@ struct AuditReport {
     // Why ok() is false although nothing failed ("" otherwise).
     std::string nothing_checked() const;
     // Instances judged per second of checking (0 when none).
-    double throughput() const { return checking_s > 0 ? static_cast<double>(tried) / checking_s : 0; }
+    double throughput() const {
+        return checking_s > 0 ? static_cast<double>(tried) / checking_s : 0;
+    }
     // A few lines: the summary, and each counterexample as .map + .scen text.
     std::string describe() const;
 };
@@ -118,9 +120,9 @@ AuditReport audit_solvers(const std::vector<std::pair<std::string, Solver>>& sol
 // Saves a counterexample in `dir` (created if missing) as PREFIX.map, PREFIX.scen,
 // the solver's output PREFIX.<output_name>, the validator's report PREFIX.report.json,
 // the oracle's optimal plan PREFIX.optimal.json and PREFIX.txt (what failed, how to
-// replay it; "{prefix}" in replay_hint becomes DIR/PREFIX). Never overwrites: PREFIX is `stem`, or `stem-2`, `stem-3`, ... when a
-// file of that name exists. Returns the written paths (the .map first). Throws
-// std::runtime_error when a file cannot be written.
+// replay it; "{prefix}" in replay_hint becomes DIR/PREFIX). Never overwrites: PREFIX is `stem`, or
+// `stem-2`, `stem-3`, ... when a file of that name exists. Returns the written paths (the .map
+// first). Throws std::runtime_error when a file cannot be written.
 std::vector<std::filesystem::path> write_counterexample(const Counterexample& c,
                                                         const std::filesystem::path& dir,
                                                         const std::string& stem,

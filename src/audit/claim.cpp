@@ -9,16 +9,22 @@ namespace hocbs::audit {
 
 const char* to_string(ClaimVerdict v) {
     switch (v) {
-        case ClaimVerdict::kConfirmed: return "confirmed";
-        case ClaimVerdict::kRefuted: return "refuted";
-        case ClaimVerdict::kUndecided: return "undecided";
-        case ClaimVerdict::kInvalid: return "invalid";
-        case ClaimVerdict::kInconsistent: return "inconsistent";
+        case ClaimVerdict::kConfirmed:
+            return "confirmed";
+        case ClaimVerdict::kRefuted:
+            return "refuted";
+        case ClaimVerdict::kUndecided:
+            return "undecided";
+        case ClaimVerdict::kInvalid:
+            return "invalid";
+        case ClaimVerdict::kInconsistent:
+            return "inconsistent";
     }
     return "?";
 }
 
-ClaimResult audit_claim(const Instance& inst, const mapfv::Plan& plan, const ClaimOptions& options) {
+ClaimResult audit_claim(const Instance& inst, const mapfv::Plan& plan,
+                        const ClaimOptions& options) {
     const std::string variant = options.variant.empty() ? default_variant() : options.variant;
     std::string why;
     const std::optional<SolverConfig> config = config_from_name(variant, &why);
@@ -54,13 +60,16 @@ ClaimResult audit_claim(const Instance& inst, const mapfv::Plan& plan, const Cla
 
     auto inconsistent = [&](std::string why) {
         r.verdict = ClaimVerdict::kInconsistent;
-        r.message = std::move(why) + " (a bug in hocbs or its oracle: please report it with this instance)";
+        r.message =
+            std::move(why) + " (a bug in hocbs or its oracle: please report it with this instance)";
         return r;
     };
-    if (r.search.status == SolveStatus::kInfeasible || r.oracle.status == mapfv::OracleStatus::infeasible)
-        return inconsistent("the plan is valid, but " +
-                            std::string(r.search.status == SolveStatus::kInfeasible ? name : "the oracle") +
-                            " reports the instance infeasible");
+    if (r.search.status == SolveStatus::kInfeasible ||
+        r.oracle.status == mapfv::OracleStatus::infeasible)
+        return inconsistent(
+            "the plan is valid, but " +
+            std::string(r.search.status == SolveStatus::kInfeasible ? name : "the oracle") +
+            " reports the instance infeasible");
     if (by_search && by_oracle && *by_search != *by_oracle)
         return inconsistent(name + " finds SOC " + std::to_string(*by_search) + " but the oracle " +
                             std::to_string(*by_oracle));
@@ -68,7 +77,9 @@ ClaimResult audit_claim(const Instance& inst, const mapfv::Plan& plan, const Cla
         return inconsistent(name + "'s lower bound " + std::to_string(r.search.lower_bound) +
                             " is above the SOC of a valid plan, " + std::to_string(soc));
     r.optimum = by_oracle ? by_oracle : by_search;
-    r.decided_by = by_search && by_oracle ? name + " and the oracle" : by_oracle ? "the oracle" : name;
+    r.decided_by = by_search && by_oracle ? name + " and the oracle"
+                   : by_oracle            ? "the oracle"
+                                          : name;
     if (r.optimum) {
         if (*r.optimum > soc)
             return inconsistent(r.decided_by + " finds the optimum " + std::to_string(*r.optimum) +
@@ -93,14 +104,17 @@ ClaimResult audit_claim(const Instance& inst, const mapfv::Plan& plan, const Cla
     r.decided_by = name + " (lower bound)";
     if (r.lower_bound >= soc) {
         r.verdict = ClaimVerdict::kConfirmed;
-        r.message = "SOC " + std::to_string(soc) + " is optimal: it equals the proven lower bound (" +
-                    std::string(to_string(r.search.status)) + " with lower bound " + std::to_string(r.lower_bound) + ")";
+        r.message = "SOC " + std::to_string(soc) +
+                    " is optimal: it equals the proven lower bound (" +
+                    std::string(to_string(r.search.status)) + " with lower bound " +
+                    std::to_string(r.lower_bound) + ")";
         return r;
     }
     r.verdict = ClaimVerdict::kUndecided;
-    r.message = name + " stopped (" + to_string(r.search.status) + ") with lower bound " +
-                std::to_string(r.lower_bound) + " < SOC " + std::to_string(soc) +
-                (r.oracle_run ? "; the oracle: " + mapfv::to_string(r.oracle.status) : std::string());
+    r.message =
+        name + " stopped (" + to_string(r.search.status) + ") with lower bound " +
+        std::to_string(r.lower_bound) + " < SOC " + std::to_string(soc) +
+        (r.oracle_run ? "; the oracle: " + mapfv::to_string(r.oracle.status) : std::string());
     return r;
 }
 

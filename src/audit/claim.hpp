@@ -37,8 +37,8 @@ struct ClaimOptions {
 
 struct ClaimResult {
     ClaimVerdict verdict = ClaimVerdict::kUndecided;
-    std::string message;    // one line
-    mapfv::Report report;   // the validator's report on the plan
+    std::string message;   // one line
+    mapfv::Report report;  // the validator's report on the plan
     std::optional<std::int64_t> plan_soc;
     std::optional<std::int64_t> claimed_soc;
     std::optional<std::int64_t> optimum;  // when known
@@ -52,6 +52,7 @@ struct ClaimResult {
 };
 
 // Requires a well-formed instance; throws std::invalid_argument for an unknown variant.
-ClaimResult audit_claim(const Instance& instance, const mapfv::Plan& plan, const ClaimOptions& options = {});
+ClaimResult audit_claim(const Instance& instance, const mapfv::Plan& plan,
+                        const ClaimOptions& options = {});
 
 }  // namespace hocbs::audit

@@ -6,12 +6,14 @@
 namespace hocbs::audit {
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-    for (std::size_t pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size()))
+    for (std::size_t pos = s.find(from); pos != std::string::npos;
+         pos = s.find(from, pos + to.size()))
         s.replace(pos, from.size(), to);
     return s;
 }
 
-std::string expand_template(const std::string& tmpl, const std::map<std::string, std::string>& values) {
+std::string expand_template(const std::string& tmpl,
+                            const std::map<std::string, std::string>& values) {
     std::string out;
     for (std::size_t i = 0; i < tmpl.size(); ++i) {
         const char c = tmpl[i];
@@ -32,14 +34,16 @@ std::string expand_template(const std::string& tmpl, const std::map<std::string,
             continue;
         }
         if (close == std::string::npos)
-            throw std::invalid_argument("an unclosed '{' in the command template (write {{ for a brace)");
+            throw std::invalid_argument(
+                "an unclosed '{' in the command template (write {{ for a brace)");
         const std::string name = tmpl.substr(i + 1, close - i - 1);
         const auto it = values.find(name);
         if (it == values.end()) {
             std::string known;
             for (const auto& [k, v] : values) known += (known.empty() ? "{" : " {") + k + "}";
-            throw std::invalid_argument("unknown placeholder {" + name + "} in the command template (placeholders: " +
-                                        known + "; {{ and }} for literal braces)");
+            throw std::invalid_argument("unknown placeholder {" + name +
+                                        "} in the command template (placeholders: " + known +
+                                        "; {{ and }} for literal braces)");
         }
         out += it->second;
         i = close;

@@ -11,7 +11,8 @@ namespace hocbs::audit {
 // they go into the command: quote paths first); "{{" and "}}" are literal braces, and
 // "${NAME}" is left to the shell.
 // Throws std::invalid_argument naming an unknown placeholder (and the known ones).
-std::string expand_template(const std::string& command_template, const std::map<std::string, std::string>& values);
+std::string expand_template(const std::string& command_template,
+                            const std::map<std::string, std::string>& values);
 
 // `s` with every `from` replaced by `to` (left to right, not rescanning `to`).
 std::string replace_all(std::string s, const std::string& from, const std::string& to);

@@ -17,22 +17,22 @@
 namespace hocbs::audit {
 
 struct GeneratorExpectations {
-    bool solvable = false;                // --expect solvable
+    bool solvable = false;                    // --expect solvable
     std::optional<std::pair<int, int>> size;  // --expect-size WxH
-    std::optional<int> agents;            // --expect-agents K: exactly K agent rows
-    std::optional<double> obstacles;      // --expect-obstacles R (blocked / cells)
-    double obstacle_tolerance = 0.01;     // |ratio - R| allowed
+    std::optional<int> agents;                // --expect-agents K: exactly K agent rows
+    std::optional<double> obstacles;          // --expect-obstacles R (blocked / cells)
+    double obstacle_tolerance = 0.01;         // |ratio - R| allowed
 };
 
 struct GeneratorAuditOptions {
     std::string command_template;  // with {seed} {map} {scen} {k}
     std::uint64_t first_seed = 1, last_seed = 10;
-    int agents = 0;                // {k}; 0: not given ({k} then is refused)
-    double timeout_s = 10;         // per run
+    int agents = 0;         // {k}; 0: not given ({k} then is refused)
+    double timeout_s = 10;  // per run
     GeneratorExpectations expect;
-    std::filesystem::path work_dir;   // scratch (must exist)
-    std::filesystem::path keep_dir;   // "" or where failing instances are kept
-    std::string blocked = "@OTW";     // map characters that are obstacles
+    std::filesystem::path work_dir;  // scratch (must exist)
+    std::filesystem::path keep_dir;  // "" or where failing instances are kept
+    std::string blocked = "@OTW";    // map characters that are obstacles
     std::function<void(std::uint64_t seed, std::size_t done, std::size_t total)> on_progress;
 };
 
@@ -51,8 +51,8 @@ struct SeedResult {
 
 struct GeneratorAuditReport {
     std::vector<SeedResult> seeds;
-    std::map<std::string, std::size_t> defect_count;    // class -> seeds with it
-    std::map<std::string, std::uint64_t> first_seed;    // class -> the first seed with it
+    std::map<std::string, std::size_t> defect_count;  // class -> seeds with it
+    std::map<std::string, std::uint64_t> first_seed;  // class -> the first seed with it
     std::size_t clean = 0, timeouts = 0, defective = 0;
     double elapsed_s = 0;
 };

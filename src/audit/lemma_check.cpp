@@ -65,10 +65,12 @@ std::string show(const Grid& grid, Cell c) {
 
 bool path_obeys(const Path& path, const Constraint& c) {
     switch (c.kind) {
-        case ConstraintKind::kVertex: return cell_at(path, c.t) != c.cell;
+        case ConstraintKind::kVertex:
+            return cell_at(path, c.t) != c.cell;
         case ConstraintKind::kEdge:
             return c.t < 1 || !(cell_at(path, c.t - 1) == c.cell && cell_at(path, c.t) == c.cell2);
-        default: return true;
+        default:
+            return true;
     }
 }
 
@@ -112,7 +114,8 @@ LemmaVerdict check_split_rule(const SplitRule& rule, const std::vector<LemmaGrap
                     for (Cell pre : around)
                         for (Cell post : around) bindings.push_back({0, 1, v, v, pre, post, t});
                 } else {
-                    for (Cell u : grid.neighbours(v)) bindings.push_back({0, 1, u, v, kNoCell, kNoCell, t});
+                    for (Cell u : grid.neighbours(v))
+                        bindings.push_back({0, 1, u, v, kNoCell, kNoCell, t});
                 }
             }
         }
@@ -131,7 +134,10 @@ LemmaVerdict check_split_rule(const SplitRule& rule, const std::vector<LemmaGrap
                                     g.name,
                                     "child " + std::to_string(k + 1) +
                                         " admits a pair that still has the conflict",
-                                    static_cast<int>(k), b, pi, pj};
+                                    static_cast<int>(k),
+                                    b,
+                                    pi,
+                                    pj};
                                 return verdict;
                             }
                         }

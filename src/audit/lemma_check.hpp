@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "ct/split.hpp"
 #include "core/grid.hpp"
+#include "ct/split.hpp"
 
 namespace hocbs {
 
@@ -27,11 +27,11 @@ std::vector<LemmaGraph> default_lemma_graphs();
 
 struct LemmaCounterexample {
     std::string graph;
-    std::string problem;       // "no child admits this conflict-free pair" or
-                               // "child k admits a pair that still has the conflict"
-    int child = -1;            // for the second kind
-    SplitBinding binding;      // ai = 0, aj = 1
-    Path path_i;               // positions at t = 0..horizon (then it stays)
+    std::string problem;   // "no child admits this conflict-free pair" or
+                           // "child k admits a pair that still has the conflict"
+    int child = -1;        // for the second kind
+    SplitBinding binding;  // ai = 0, aj = 1
+    Path path_i;           // positions at t = 0..horizon (then it stays)
     Path path_j;
     std::string describe(const Grid& grid) const;
 };

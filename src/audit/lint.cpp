@@ -18,21 +18,26 @@ namespace hocbs::audit {
 
 const char* to_string(Severity s) {
     switch (s) {
-        case Severity::kError: return "error";
-        case Severity::kWarning: return "warning";
-        case Severity::kInfo: return "info";
+        case Severity::kError:
+            return "error";
+        case Severity::kWarning:
+            return "warning";
+        case Severity::kInfo:
+            return "info";
     }
     return "?";
 }
 
 bool LintReport::clean() const { return errors() == 0 && !unreadable; }
 int LintReport::errors() const {
-    return static_cast<int>(std::count_if(findings.begin(), findings.end(),
-                                          [](const LintFinding& f) { return f.severity == Severity::kError; }));
+    return static_cast<int>(
+        std::count_if(findings.begin(), findings.end(),
+                      [](const LintFinding& f) { return f.severity == Severity::kError; }));
 }
 int LintReport::warnings() const {
-    return static_cast<int>(std::count_if(findings.begin(), findings.end(),
-                                          [](const LintFinding& f) { return f.severity == Severity::kWarning; }));
+    return static_cast<int>(
+        std::count_if(findings.begin(), findings.end(),
+                      [](const LintFinding& f) { return f.severity == Severity::kWarning; }));
 }
 
 namespace {
@@ -85,11 +90,14 @@ std::optional<long long> integer(std::string_view s) {
     long long v = 0;
     if (!s.empty() && s.front() == '+') s.remove_prefix(1);
     const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size() || v < INT32_MIN || v > INT32_MAX) return std::nullopt;
+    if (ec != std::errc() || p != s.data() + s.size() || v < INT32_MIN || v > INT32_MAX)
+        return std::nullopt;
     return v;
 }
 
-std::string xy(long long x, long long y) { return "(" + std::to_string(x) + "," + std::to_string(y) + ")"; }
+std::string xy(long long x, long long y) {
+    return "(" + std::to_string(x) + "," + std::to_string(y) + ")";
+}
 std::string xy(const Grid& g, Cell c) { return xy(g.point(c).x, g.point(c).y); }
 
 // 4-connected components of the free cells: a label per cell (-1 if blocked).
@@ -117,11 +125,13 @@ std::vector<int> components(const Grid& grid, int& count) {
 
 }  // namespace
 
-LintReport lint_instance(const std::string& map_path, const std::string& scen_path, const LintOptions& options) {
+LintReport lint_instance(const std::string& map_path, const std::string& scen_path,
+                         const LintOptions& options) {
     LintReport report;
-    auto add = [&](Severity s, const std::string& file, int line, std::string code, std::string message,
-                   std::vector<int> agents = {}) {
-        report.findings.push_back({s, file, line, std::move(code), std::move(message), std::move(agents)});
+    auto add = [&](Severity s, const std::string& file, int line, std::string code,
+                   std::string message, std::vector<int> agents = {}) {
+        report.findings.push_back(
+            {s, file, line, std::move(code), std::move(message), std::move(agents)});
     };
     // The map: the reader's verdict (it stops at its first error: nothing else can be
     // checked without a grid).
@@ -151,9 +161,11 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
     st.height = grid.height();
     st.cells = grid.num_cells();
     st.free_cells = grid.num_free();
-    st.obstacle_ratio = st.cells > 0 ? 1.0 - static_cast<double>(st.free_cells) / static_cast<double>(st.cells) : 0;
+    st.obstacle_ratio =
+        st.cells > 0 ? 1.0 - static_cast<double>(st.free_cells) / static_cast<double>(st.cells) : 0;
     const std::vector<int> label = components(grid, st.components);
-    if (st.free_cells == 0) add(Severity::kError, map_path, 0, "no-free-cell", "the map has no free cell");
+    if (st.free_cells == 0)
+        add(Severity::kError, map_path, 0, "no-free-cell", "the map has no free cell");
 
     // The scenario, row by row.
     const auto lines = numbered_lines(scen_text);
@@ -166,10 +178,12 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
     {
         const auto words = fields_of(lines[i].first);
         std::string key = words.empty() ? "" : std::string(words[0]);
-        std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
+        std::transform(key.begin(), key.end(), key.begin(),
+                       [](unsigned char c) { return std::tolower(c); });
         if (words.size() != 2 || key != "version" || (words[1] != "1" && words[1] != "1.0"))
             add(Severity::kError, scen_path, lines[i].second, "scen-version",
-                "expected 'version 1' as the first line, got '" + std::string(trim(lines[i].first)).substr(0, 40) + "'");
+                "expected 'version 1' as the first line, got '" +
+                    std::string(trim(lines[i].first)).substr(0, 40) + "'");
         ++i;
     }
     const std::string map_name = std::filesystem::path(map_path).filename().string();
@@ -198,14 +212,15 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
                 "the same row as line " + std::to_string(it->second), {agent});
         std::optional<long long> v[9];
         bool numbers_ok = true;
-        static constexpr const char* kNames[9] = {"bucket", "map", "map width", "map height", "start x",
-                                                  "start y", "goal x", "goal y", "optimal length"};
+        static constexpr const char* kNames[9] = {"bucket",     "map",     "map width",
+                                                  "map height", "start x", "start y",
+                                                  "goal x",     "goal y",  "optimal length"};
         for (int c : {0, 2, 3, 4, 5, 6, 7}) {
             v[c] = integer(f[c]);
             if (!v[c]) {
                 add(Severity::kError, scen_path, line, "scen-number",
-                    std::string("field ") + std::to_string(c + 1) + " (" + kNames[c] + ") is not an integer: '" +
-                        std::string(f[c]).substr(0, 40) + "'",
+                    std::string("field ") + std::to_string(c + 1) + " (" + kNames[c] +
+                        ") is not an integer: '" + std::string(f[c]).substr(0, 40) + "'",
                     {agent});
                 numbers_ok = false;
             }
@@ -215,14 +230,16 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
             const auto [p, ec] = std::from_chars(f[8].data(), f[8].data() + f[8].size(), length);
             if (ec != std::errc() || p != f[8].data() + f[8].size() || !std::isfinite(length)) {
                 add(Severity::kError, scen_path, line, "scen-number",
-                    "field 9 (optimal length) is not a number: '" + std::string(f[8]).substr(0, 40) + "'", {agent});
+                    "field 9 (optimal length) is not a number: '" +
+                        std::string(f[8]).substr(0, 40) + "'",
+                    {agent});
             }
         }
-        if (std::string(f[1]) != map_name && std::filesystem::path(std::string(f[1])).filename() != map_name &&
-            !name_reported) {
+        if (std::string(f[1]) != map_name &&
+            std::filesystem::path(std::string(f[1])).filename() != map_name && !name_reported) {
             add(Severity::kWarning, scen_path, line, "map-name",
-                "the scenario names the map '" + std::string(f[1]).substr(0, 60) + "', the map file is '" + map_name +
-                    "' (reported once)",
+                "the scenario names the map '" + std::string(f[1]).substr(0, 60) +
+                    "', the map file is '" + map_name + "' (reported once)",
                 {agent});
             name_reported = true;
         }
@@ -232,15 +249,17 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
         }
         if (*v[2] != grid.width() || *v[3] != grid.height())
             add(Severity::kError, scen_path, line, "map-size",
-                "the row is for a " + std::to_string(*v[2]) + "x" + std::to_string(*v[3]) + " map but the map is " +
-                    std::to_string(grid.width()) + "x" + std::to_string(grid.height()),
+                "the row is for a " + std::to_string(*v[2]) + "x" + std::to_string(*v[3]) +
+                    " map but the map is " + std::to_string(grid.width()) + "x" +
+                    std::to_string(grid.height()),
                 {agent});
         bool cells_ok = true;
-        for (auto [what, x, y, out] : {std::tuple{"start", *v[4], *v[5], &row.start}, {"goal", *v[6], *v[7], &row.goal}}) {
+        for (auto [what, x, y, out] :
+             {std::tuple{"start", *v[4], *v[5], &row.start}, {"goal", *v[6], *v[7], &row.goal}}) {
             if (x < 0 || y < 0 || x >= grid.width() || y >= grid.height()) {
                 add(Severity::kError, scen_path, line, std::string(what) + "-outside",
-                    std::string(what) + " " + xy(x, y) + " is outside the " + std::to_string(grid.width()) + "x" +
-                        std::to_string(grid.height()) + " map",
+                    std::string(what) + " " + xy(x, y) + " is outside the " +
+                        std::to_string(grid.width()) + "x" + std::to_string(grid.height()) + " map",
                     {agent});
                 cells_ok = false;
                 continue;
@@ -256,8 +275,8 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
         }
         row.usable = cells_ok;
         if (cells_ok && row.start == row.goal)
-            add(Severity::kInfo, scen_path, line, "at-goal", "agent " + std::to_string(agent) + " starts at its goal " +
-                                                                 xy(grid, row.goal),
+            add(Severity::kInfo, scen_path, line, "at-goal",
+                "agent " + std::to_string(agent) + " starts at its goal " + xy(grid, row.goal),
                 {agent});
         rows.push_back(row);
     }
@@ -266,16 +285,20 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
     // Rows after the first k are not part of the instance (the readers do not read
     // them): their problems are warnings.
     for (LintFinding& f : report.findings)
-        if (f.severity == Severity::kError && f.file == scen_path && f.agents.size() == 1 && f.agents[0] >= k) {
+        if (f.severity == Severity::kError && f.file == scen_path && f.agents.size() == 1 &&
+            f.agents[0] >= k) {
             f.severity = Severity::kWarning;
             f.message += " (a row after the first " + std::to_string(k) + ")";
         }
     st.agents = std::min(k, st.rows);
-    if (rows.empty()) add(Severity::kError, scen_path, 0, "no-agents", "the scenario has no agent rows");
+    if (rows.empty())
+        add(Severity::kError, scen_path, 0, "no-agents", "the scenario has no agent rows");
     if (k > st.rows)
         add(Severity::kError, scen_path, 0, "too-few-rows",
-            std::to_string(k) + " agents requested but the file has only " + std::to_string(st.rows));
-    st.agent_density = st.free_cells > 0 ? static_cast<double>(st.agents) / static_cast<double>(st.free_cells) : 0;
+            std::to_string(k) + " agents requested but the file has only " +
+                std::to_string(st.rows));
+    st.agent_density =
+        st.free_cells > 0 ? static_cast<double>(st.agents) / static_cast<double>(st.free_cells) : 0;
 
     // Among the first k: shared starts or goals.
     std::unordered_map<Cell, int> start_of, goal_of;
@@ -286,11 +309,13 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
             agents_ok = false;
             continue;
         }
-        for (auto [what, c, owner] : {std::tuple{"start", r.start, &start_of}, {"goal", r.goal, &goal_of}}) {
+        for (auto [what, c, owner] :
+             {std::tuple{"start", r.start, &start_of}, {"goal", r.goal, &goal_of}}) {
             if (auto [it, fresh] = owner->emplace(c, a); !fresh) {
                 add(Severity::kError, scen_path, r.line, std::string("duplicate-") + what,
                     std::string(what) + " " + xy(grid, c) + " is also the " + what + " of agent " +
-                        std::to_string(it->second) + " (line " + std::to_string(rows[static_cast<std::size_t>(it->second)].line) + ")",
+                        std::to_string(it->second) + " (line " +
+                        std::to_string(rows[static_cast<std::size_t>(it->second)].line) + ")",
                     {it->second, a});
                 agents_ok = false;
             }
@@ -312,8 +337,8 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
         const Cell s = inst.starts[a], g = inst.goals[a];
         if (label[s] != label[g]) {
             add(Severity::kError, scen_path, rows[static_cast<std::size_t>(a)].line, "unreachable",
-                "the goal " + xy(grid, g) + " of agent " + std::to_string(a) + " is in another connected component than its start " +
-                    xy(grid, s),
+                "the goal " + xy(grid, g) + " of agent " + std::to_string(a) +
+                    " is in another connected component than its start " + xy(grid, s),
                 {a});
             reachable = false;
             continue;
@@ -324,9 +349,11 @@ LintReport lint_instance(const std::string& map_path, const std::string& scen_pa
     st.sum_of_distances = sum;
     if (options.feasibility) {
         const FeasibilityVerdict v = decide_feasibility(inst, options.motion);
-        const std::string model = options.motion == MotionModel::kRotations ? "" : " without rotations";
+        const std::string model =
+            options.motion == MotionModel::kRotations ? "" : " without rotations";
         if (!v.feasible)
-            add(Severity::kError, scen_path, 0, "infeasible", "no plan exists" + model + ": " + v.reason, v.agents);
+            add(Severity::kError, scen_path, 0, "infeasible",
+                "no plan exists" + model + ": " + v.reason, v.agents);
     }
     return report;
 }

@@ -19,9 +19,9 @@ const char* to_string(Severity s);  // "error", "warning", "info"
 struct LintFinding {
     Severity severity = Severity::kError;
     std::string file;
-    int line = 0;          // 1-based; 0 when the finding is not about one line
-    std::string code;      // a stable identifier, e.g. "start-blocked", "infeasible"
-    std::string message;   // one sentence, coordinates as (x,y)
+    int line = 0;             // 1-based; 0 when the finding is not about one line
+    std::string code;         // a stable identifier, e.g. "start-blocked", "infeasible"
+    std::string message;      // one sentence, coordinates as (x,y)
     std::vector<int> agents;  // the agents it is about (0-based), if any
 };
 
@@ -29,10 +29,10 @@ struct LintStats {
     int width = 0, height = 0;
     long long cells = 0, free_cells = 0;
     double obstacle_ratio = 0;
-    int components = 0;          // 4-connected components of the free cells
-    int rows = 0;                // agent rows in the scenario
-    int agents = 0;              // the first k of them
-    double agent_density = 0;    // agents / free cells
+    int components = 0;               // 4-connected components of the free cells
+    int rows = 0;                     // agent rows in the scenario
+    int agents = 0;                   // the first k of them
+    double agent_density = 0;         // agents / free cells
     long long sum_of_distances = -1;  // of the first k agents (-1: not computed)
 };
 
@@ -41,7 +41,7 @@ struct LintReport {
     LintStats stats;
     bool unreadable = false;  // a file could not be opened or read at all (exit 2)
 
-    bool clean() const;       // no error (warnings and infos allowed)
+    bool clean() const;  // no error (warnings and infos allowed)
     int errors() const;
     int warnings() const;
 };
@@ -56,6 +56,7 @@ struct LintOptions {
     MotionModel motion = MotionModel::kRotations;
 };
 
-LintReport lint_instance(const std::string& map_path, const std::string& scen_path, const LintOptions& options = {});
+LintReport lint_instance(const std::string& map_path, const std::string& scen_path,
+                         const LintOptions& options = {});
 
 }  // namespace hocbs::audit

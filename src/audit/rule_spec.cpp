@@ -38,12 +38,16 @@ ConstraintPattern parse_pattern(const std::string& text, const std::string& wher
     }
     fields.push_back(trim(field));
     if (fields.size() != 3 && fields.size() != 4)
-        fail("expected 3 fields (vertex) or 4 fields (edge), found " + std::to_string(fields.size()));
+        fail("expected 3 fields (vertex) or 4 fields (edge), found " +
+             std::to_string(fields.size()));
     ConstraintPattern p;
     p.kind = fields.size() == 3 ? ConstraintKind::kVertex : ConstraintKind::kEdge;
-    if (fields[0] == "a_i") p.agent = AgentSymbol::kAi;
-    else if (fields[0] == "a_j") p.agent = AgentSymbol::kAj;
-    else fail("unknown agent '" + fields[0] + "' (expected a_i or a_j)");
+    if (fields[0] == "a_i")
+        p.agent = AgentSymbol::kAi;
+    else if (fields[0] == "a_j")
+        p.agent = AgentSymbol::kAj;
+    else
+        fail("unknown agent '" + fields[0] + "' (expected a_i or a_j)");
     auto cell = [&](const std::string& f) {
         if (f == "u") return CellSymbol::kU;
         if (f == "v") return CellSymbol::kV;
@@ -55,9 +59,12 @@ ConstraintPattern parse_pattern(const std::string& text, const std::string& wher
     p.at = cell(fields[1]);
     p.to = p.kind == ConstraintKind::kEdge ? cell(fields[2]) : p.at;
     const std::string& time = fields.back();
-    if (time == "t") p.dt = 0;
-    else if (time == "t+1" || time == "t + 1") p.dt = 1;
-    else fail("unknown time '" + time + "' (expected t or t+1)");
+    if (time == "t")
+        p.dt = 0;
+    else if (time == "t+1" || time == "t + 1")
+        p.dt = 1;
+    else
+        fail("unknown time '" + time + "' (expected t or t+1)");
     return p;
 }
 
@@ -66,14 +73,19 @@ ConstraintPattern parse_pattern(const std::string& text, const std::string& wher
 std::string to_paper_notation(const ConstraintPattern& p) {
     auto cell = [](CellSymbol c) {
         switch (c) {
-            case CellSymbol::kU: return "u";
-            case CellSymbol::kV: return "v";
-            case CellSymbol::kVPre: return "v_pre";
-            case CellSymbol::kVPost: return "v_post";
+            case CellSymbol::kU:
+                return "u";
+            case CellSymbol::kV:
+                return "v";
+            case CellSymbol::kVPre:
+                return "v_pre";
+            case CellSymbol::kVPost:
+                return "v_post";
         }
         return "?";
     };
-    std::string out = std::string("<") + (p.agent == AgentSymbol::kAi ? "a_i" : "a_j") + ", " + cell(p.at);
+    std::string out =
+        std::string("<") + (p.agent == AgentSymbol::kAi ? "a_i" : "a_j") + ", " + cell(p.at);
     if (p.kind == ConstraintKind::kEdge) out += std::string(", ") + cell(p.to);
     return out + (p.dt == 0 ? ", t>" : ", t+1>");
 }
@@ -97,9 +109,12 @@ std::vector<RuleSpec> parse_rule_specs(const std::string& text, const std::strin
         spec.rule.name = j["name"].get<std::string>();
         const std::string where = "rule '" + spec.rule.name + "'";
         const std::string conflict = j.value("conflict", "");
-        if (conflict == "vertex") spec.rule.conflict = RuleConflict::kVertex;
-        else if (conflict == "edge") spec.rule.conflict = RuleConflict::kEdge;
-        else throw InputError(file, 0, where + ": \"conflict\" must be \"vertex\" or \"edge\"");
+        if (conflict == "vertex")
+            spec.rule.conflict = RuleConflict::kVertex;
+        else if (conflict == "edge")
+            spec.rule.conflict = RuleConflict::kEdge;
+        else
+            throw InputError(file, 0, where + ": \"conflict\" must be \"vertex\" or \"edge\"");
         spec.rule.source = j.value("source", "");
         spec.expect = j.value("expect", "");
         if (spec.expect != "" && spec.expect != "holds" && spec.expect != "fails")
@@ -109,18 +124,22 @@ std::vector<RuleSpec> parse_rule_specs(const std::string& text, const std::strin
         for (std::size_t c = 0; c < j["children"].size(); ++c) {
             const nlohmann::json& child = j["children"][c];
             const std::string cw = where + ", child " + std::to_string(c + 1);
-            if (!child.is_array()) throw InputError(file, 0, cw + ": a child is an array of constraints");
+            if (!child.is_array())
+                throw InputError(file, 0, cw + ": a child is an array of constraints");
             std::vector<ConstraintPattern> patterns;
             for (std::size_t k = 0; k < child.size(); ++k) {
                 if (!child[k].is_string())
-                    throw InputError(file, 0, cw + ", constraint " + std::to_string(k + 1) + ": not a string");
-                const ConstraintPattern p = parse_pattern(child[k].get<std::string>(),
-                                                          cw + ", constraint " + std::to_string(k + 1), file);
+                    throw InputError(
+                        file, 0, cw + ", constraint " + std::to_string(k + 1) + ": not a string");
+                const ConstraintPattern p =
+                    parse_pattern(child[k].get<std::string>(),
+                                  cw + ", constraint " + std::to_string(k + 1), file);
                 if (spec.rule.conflict == RuleConflict::kEdge &&
                     (p.at == CellSymbol::kVPre || p.at == CellSymbol::kVPost ||
                      p.to == CellSymbol::kVPre || p.to == CellSymbol::kVPost))
-                    throw InputError(file, 0, cw + ", constraint " + std::to_string(k + 1) +
-                                                  ": v_pre/v_post exist only for vertex conflicts");
+                    throw InputError(file, 0,
+                                     cw + ", constraint " + std::to_string(k + 1) +
+                                         ": v_pre/v_post exist only for vertex conflicts");
                 patterns.push_back(p);
             }
             spec.rule.children.push_back(std::move(patterns));

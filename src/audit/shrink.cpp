@@ -119,7 +119,8 @@ std::vector<Instance> shrink_candidates(const Instance& inst) {
     return out;
 }
 
-ShrinkResult shrink(const Instance& instance, const std::function<bool(const Instance&)>& still_fails,
+ShrinkResult shrink(const Instance& instance,
+                    const std::function<bool(const Instance&)>& still_fails,
                     const ShrinkOptions& options) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();

@@ -44,7 +44,8 @@ struct ShrinkResult {
 };
 
 // Requires still_fails(instance) to hold (it is not called on the input).
-ShrinkResult shrink(const Instance& instance, const std::function<bool(const Instance&)>& still_fails,
+ShrinkResult shrink(const Instance& instance,
+                    const std::function<bool(const Instance&)>& still_fails,
                     const ShrinkOptions& options = {});
 
 }  // namespace hocbs::audit

@@ -21,8 +21,8 @@
 
 #include <mapfv/input_error.hpp>
 
-#include "audit/validation.hpp"
 #include "audit/command_template.hpp"
+#include "audit/validation.hpp"
 #include "io/text_files.hpp"
 #include "process/subprocess.hpp"
 
@@ -52,8 +52,10 @@ std::optional<Expectation> parse_expectation(std::string_view text) {
 
 std::string to_string(const Expectation& e) {
     switch (e.kind) {
-        case Expectation::Kind::kOptimal: return "optimal";
-        case Expectation::Kind::kFeasible: return "feasible";
+        case Expectation::Kind::kOptimal:
+            return "optimal";
+        case Expectation::Kind::kFeasible:
+            return "feasible";
         case Expectation::Kind::kBounded: {
             std::ostringstream out;
             out << "bounded:" << e.bound;
@@ -78,9 +80,12 @@ Solver plan_solver(std::function<std::optional<Plan>(const Instance&)> solve) {
         const auto started = std::chrono::steady_clock::now();
         std::optional<Plan> plan = solve(inst);
         Answer a;
-        if (plan) a = plan_answer(*plan, inst.grid);
-        else a.detail = "the solver returned no plan";
-        a.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        if (plan)
+            a = plan_answer(*plan, inst.grid);
+        else
+            a.detail = "the solver returned no plan";
+        a.runtime_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         return a;
     };
 }
@@ -103,12 +108,14 @@ Solver variant_solver(const SolverConfig& config, const Limits& limits, double t
                 break;
             case SolveStatus::kInfeasible:
                 a.kind = Answer::Kind::kNoPlan;
-                a.detail = "reported infeasible" + (r.reason.empty() ? std::string() : " (" + r.reason + ")");
+                a.detail = "reported infeasible" +
+                           (r.reason.empty() ? std::string() : " (" + r.reason + ")");
                 break;
             default:
                 a.kind = Answer::Kind::kLimit;
                 a.lower_bound = r.lower_bound;
-                a.detail = std::string(to_string(r.status)) + ", lower bound " + std::to_string(r.lower_bound);
+                a.detail = std::string(to_string(r.status)) + ", lower bound " +
+                           std::to_string(r.lower_bound);
                 break;
         }
         a.runtime_s = r.runtime_s;
@@ -124,8 +131,8 @@ bool limit_status(const std::string& s) {
     return s == "timeout" || s == "node_limit" || s == "memory_limit" || s == "limit_reached";
 }
 bool unsolved_status(const std::string& s) {
-    return s == "unsolved" || s == "infeasible" || s == "failed" || s == "failure" || s == "no_solution" ||
-           limit_status(s);
+    return s == "unsolved" || s == "infeasible" || s == "failed" || s == "failure" ||
+           s == "no_solution" || limit_status(s);
 }
 
 }  // namespace
@@ -141,26 +148,39 @@ std::string format_seconds(double time_s) {
 
 double kill_grace_s(double time_s) { return std::max(1.0, 0.1 * time_s); }
 
-std::string expand_command(const std::string& tmpl, const std::string& map, const std::string& scen, int k,
-                           const std::string& out, double time_s) {
-    return expand_template(tmpl, {{"map", process::shell_quote(map)},
-                                  {"scen", process::shell_quote(scen)},
-                                  {"k", std::to_string(k)},
-                                  {"out", process::shell_quote(out)},
-                                  {"time", format_seconds(time_s)},
-                                  {"time_ceil", std::to_string(static_cast<long long>(std::ceil(time_s - 1e-9)))},
-                                  {"time_ms", std::to_string(std::llround(time_s * 1000))}});
+std::string expand_command(const std::string& tmpl, const std::string& map, const std::string& scen,
+                           int k, const std::string& out, double time_s) {
+    return expand_template(
+        tmpl, {{"map", process::shell_quote(map)},
+               {"scen", process::shell_quote(scen)},
+               {"k", std::to_string(k)},
+               {"out", process::shell_quote(out)},
+               {"time", format_seconds(time_s)},
+               {"time_ceil", std::to_string(static_cast<long long>(std::ceil(time_s - 1e-9)))},
+               {"time_ms", std::to_string(std::llround(time_s * 1000))}});
 }
 
 const std::vector<SolverPreset>& solver_presets() {
     using F = mapfv::PlanFormat;
     static const std::vector<SolverPreset> presets = {
-        {"cbsh2rtc", "{bin} -m {map} -a {scen} -k {k} -t {time} --outputPaths={out}", F::cbsh, "@OTWGS",
-         {"Timeout,"}, "optimal"},
-        {"eecbs", "{bin} -m {map} -a {scen} -k {k} -t {time} --suboptimality=1.2 --outputPaths={out}", F::cbsh,
-         "@OTWGS", {"Timeout,"}, "bounded:1.2"},
+        {"cbsh2rtc",
+         "{bin} -m {map} -a {scen} -k {k} -t {time} --outputPaths={out}",
+         F::cbsh,
+         "@OTWGS",
+         {"Timeout,"},
+         "optimal"},
+        {"eecbs",
+         "{bin} -m {map} -a {scen} -k {k} -t {time} --suboptimality=1.2 --outputPaths={out}",
+         F::cbsh,
+         "@OTWGS",
+         {"Timeout,"},
+         "bounded:1.2"},
         // lacam3 reads -t as whole seconds (std::stoi): {time_ceil}.
-        {"lacam3", "{bin} -m {map} -i {scen} -N {k} -t {time_ceil} -o {out}", F::lacam, "@T", {"solved=0"},
+        {"lacam3",
+         "{bin} -m {map} -i {scen} -N {k} -t {time_ceil} -o {out}",
+         F::lacam,
+         "@T",
+         {"solved=0"},
          "feasible"},
     };
     return presets;
@@ -181,10 +201,13 @@ std::string preset_names() {
 Solver command_solver(const CommandOptions& options) {
     for (const char* needed : {"{map}", "{scen}", "{out}"})
         if (options.command_template.find(needed) == std::string::npos)
-            throw std::invalid_argument(std::string("the command template has no ") + needed +
-                                        " placeholder (placeholders: {map} {scen} {k} {out} {time} {time_ceil} {time_ms})");
-    expand_command(options.command_template, "m", "s", 1, "o", options.timeout_s);  // unknown placeholders
-    if (!(options.timeout_s > 0)) throw std::invalid_argument("the per-run timeout must be positive");
+            throw std::invalid_argument(
+                std::string("the command template has no ") + needed +
+                " placeholder (placeholders: {map} {scen} {k} {out} {time} {time_ceil} {time_ms})");
+    expand_command(options.command_template, "m", "s", 1, "o",
+                   options.timeout_s);  // unknown placeholders
+    if (!(options.timeout_s > 0))
+        throw std::invalid_argument("the per-run timeout must be positive");
     auto counter = std::make_shared<std::atomic<std::size_t>>(0);  // runs may be concurrent
     return [options, counter](const Instance& inst) {
         fs::path dir;
@@ -192,16 +215,20 @@ Solver command_solver(const CommandOptions& options) {
             dir = options.work_dir / ("run-" + std::to_string(++*counter));
             std::error_code ec;
             if (fs::create_directory(dir, ec)) break;
-            if (ec) throw std::runtime_error(dir.string() + ": cannot create directory: " + ec.message());
+            if (ec)
+                throw std::runtime_error(dir.string() +
+                                         ": cannot create directory: " + ec.message());
         }
-        const fs::path map = dir / "instance.map", scen = dir / "instance.scen", out = dir / "plan.txt";
+        const fs::path map = dir / "instance.map", scen = dir / "instance.scen",
+                       out = dir / "plan.txt";
         write_text(map, map_text(inst));
         write_text(scen, scen_text(inst, "instance.map"));
         const std::string command =
             expand_command(options.command_template, map.string(), scen.string(), inst.num_agents(),
                            out.string(), options.timeout_s);
         const double deadline = options.timeout_s + kill_grace_s(options.timeout_s);
-        const process::Outcome p = process::run_shell(command, dir / "solver.stdout", dir / "solver.stderr", deadline);
+        const process::Outcome p =
+            process::run_shell(command, dir / "solver.stdout", dir / "solver.stderr", deadline);
         Answer a;
         a.runtime_s = p.runtime_s;
         // The solver's own last words (the shell's would only say that it died).
@@ -210,21 +237,23 @@ Solver command_solver(const CommandOptions& options) {
         // A run without a plan is a timeout when it used its time or says it timed out.
         auto timed_out_by_itself = [&](const std::string& plan_text) -> std::string {
             if (p.runtime_s >= 0.95 * options.timeout_s)
-                return "ran for " + format_seconds(p.runtime_s) + " s of its " + format_seconds(options.timeout_s) +
-                       " s without a plan";
+                return "ran for " + format_seconds(p.runtime_s) + " s of its " +
+                       format_seconds(options.timeout_s) + " s without a plan";
             const std::string out_text = read_small_file(dir / "solver.stdout") + "\n" +
                                          read_small_file(dir / "solver.stderr") + "\n" + plan_text;
             for (const std::string& m : options.timeout_markers)
                 if (!m.empty() && out_text.find(m) != std::string::npos)
-                    return "the solver reports its own timeout ('" + m + "') after " + format_seconds(p.runtime_s) + " s";
+                    return "the solver reports its own timeout ('" + m + "') after " +
+                           format_seconds(p.runtime_s) + " s";
             return "";
         };
         a.raw_output = read_small_file(out);
         a.output_name = "plan.txt";
         if (p.timed_out) {
             a.kind = Answer::Kind::kLimit;
-            a.detail = "killed at " + format_seconds(p.runtime_s) + " s (its time " + format_seconds(options.timeout_s) +
-                       " s plus a grace of " + format_seconds(kill_grace_s(options.timeout_s)) + " s)";
+            a.detail = "killed at " + format_seconds(p.runtime_s) + " s (its time " +
+                       format_seconds(options.timeout_s) + " s plus a grace of " +
+                       format_seconds(kill_grace_s(options.timeout_s)) + " s)";
         } else if (p.signaled) {
             a.kind = Answer::Kind::kCrash;
             a.detail = "killed by " + process::signal_name(p.code) + err_note;
@@ -234,23 +263,29 @@ Solver command_solver(const CommandOptions& options) {
                        process::signal_name(p.code - 128) + ")" + err_note;
         } else if (p.code == 126 || p.code == 127) {
             a.kind = Answer::Kind::kCrash;
-            a.detail = "exit code " + std::to_string(p.code) + " (the command could not be run)" + err_note;
+            a.detail = "exit code " + std::to_string(p.code) + " (the command could not be run)" +
+                       err_note;
         } else if (a.raw_output.find_first_not_of(" \t\r\n") == std::string::npos) {
             const std::string why = timed_out_by_itself(a.raw_output);
             a.kind = why.empty() ? Answer::Kind::kNoPlan : Answer::Kind::kLimit;
-            a.detail = why.empty() ? "exit code " + std::to_string(p.code) + ", no plan written" + err_note : why;
+            a.detail = why.empty()
+                           ? "exit code " + std::to_string(p.code) + ", no plan written" + err_note
+                           : why;
         } else {
             try {
                 mapfv::ReadOptions ro;
                 ro.format = options.format;
-                for (Cell c : inst.starts) ro.starts.push_back({inst.grid.point(c).x, inst.grid.point(c).y});
+                for (Cell c : inst.starts)
+                    ro.starts.push_back({inst.grid.point(c).x, inst.grid.point(c).y});
                 mapfv::Plan plan = mapfv::parse_plan(a.raw_output, "plan.txt", ro);
                 const std::string status = plan.status.value_or("");
                 if (unsolved_status(status) || plan.paths.empty()) {
                     const std::string why = timed_out_by_itself(a.raw_output);
-                    a.kind = limit_status(status) || !why.empty() ? Answer::Kind::kLimit : Answer::Kind::kNoPlan;
+                    a.kind = limit_status(status) || !why.empty() ? Answer::Kind::kLimit
+                                                                  : Answer::Kind::kNoPlan;
                     a.detail = "exit code " + std::to_string(p.code) + ", plan file says " +
-                               (status.empty() ? std::string("nothing (no paths)") : "\"" + status + "\"") +
+                               (status.empty() ? std::string("nothing (no paths)")
+                                               : "\"" + status + "\"") +
                                (why.empty() ? "" : "; " + why);
                 } else {
                     a.kind = Answer::Kind::kPlan;
@@ -274,17 +309,28 @@ Solver command_solver(const CommandOptions& options) {
 
 const char* to_string(Verdict v) {
     switch (v) {
-        case Verdict::kPassed: return "passed";
-        case Verdict::kTimeout: return "timeout";
-        case Verdict::kSkipped: return "skipped";
-        case Verdict::kCrash: return "crash";
-        case Verdict::kUnreadable: return "garbage";
-        case Verdict::kNoPlan: return "no_plan";
-        case Verdict::kPlanForInfeasible: return "plan_for_infeasible";
-        case Verdict::kInvalid: return "invalid";
-        case Verdict::kSuboptimal: return "suboptimal";
-        case Verdict::kUnsoundBound: return "unsound_bound";
-        case Verdict::kIncomplete: return "incomplete";
+        case Verdict::kPassed:
+            return "passed";
+        case Verdict::kTimeout:
+            return "timeout";
+        case Verdict::kSkipped:
+            return "skipped";
+        case Verdict::kCrash:
+            return "crash";
+        case Verdict::kUnreadable:
+            return "garbage";
+        case Verdict::kNoPlan:
+            return "no_plan";
+        case Verdict::kPlanForInfeasible:
+            return "plan_for_infeasible";
+        case Verdict::kInvalid:
+            return "invalid";
+        case Verdict::kSuboptimal:
+            return "suboptimal";
+        case Verdict::kUnsoundBound:
+            return "unsound_bound";
+        case Verdict::kIncomplete:
+            return "incomplete";
     }
     return "?";
 }
@@ -315,28 +361,37 @@ Check check_answer(const Instance& inst, Answer answer, const mapfv::OracleResul
         return c;
     };
     switch (a.kind) {
-        case Answer::Kind::kCrash: return set(Verdict::kCrash, "crashed: " + a.detail);
-        case Answer::Kind::kUnreadable: return set(Verdict::kUnreadable, "wrote garbage instead of a plan: " + a.detail);
+        case Answer::Kind::kCrash:
+            return set(Verdict::kCrash, "crashed: " + a.detail);
+        case Answer::Kind::kUnreadable:
+            return set(Verdict::kUnreadable, "wrote garbage instead of a plan: " + a.detail);
         case Answer::Kind::kLimit:
         case Answer::Kind::kNoPlan:
             if (solvable && a.lower_bound && *a.lower_bound > oracle.soc)
-                return set(Verdict::kUnsoundBound, "claimed lower bound " + std::to_string(*a.lower_bound) +
-                                                       " is above the optimum " + opt + " (" + a.detail + ")");
+                return set(Verdict::kUnsoundBound,
+                           "claimed lower bound " + std::to_string(*a.lower_bound) +
+                               " is above the optimum " + opt + " (" + a.detail + ")");
             // Without a plan for an instance that has none: saying so passes; stopping at
             // a limit there is a timeout (CBS-style solvers cannot prove infeasibility
             // in general, but a limit decided nothing).
             if (infeasible && a.kind == Answer::Kind::kLimit)
-                return set(Verdict::kTimeout, "limit reached on an instance without solution: " + a.detail);
-            if (infeasible) return set(Verdict::kPassed, "no plan (" + a.detail + "), and the oracle proves there is none");
+                return set(Verdict::kTimeout,
+                           "limit reached on an instance without solution: " + a.detail);
+            if (infeasible)
+                return set(Verdict::kPassed,
+                           "no plan (" + a.detail + "), and the oracle proves there is none");
             if (a.kind == Answer::Kind::kLimit) {
                 if (solvable && expectation.complete)
-                    return set(Verdict::kIncomplete, "stopped (" + a.detail + ") on a solvable instance, optimum " + opt);
+                    return set(Verdict::kIncomplete,
+                               "stopped (" + a.detail + ") on a solvable instance, optimum " + opt);
                 return set(Verdict::kTimeout, "limit reached: " + a.detail);
             }
             if (solvable)
-                return set(Verdict::kNoPlan, "no plan (" + a.detail + "), but the oracle finds one with SOC " + opt);
+                return set(Verdict::kNoPlan,
+                           "no plan (" + a.detail + "), but the oracle finds one with SOC " + opt);
             return set(Verdict::kSkipped, "no plan; the oracle cannot decide: " + oracle.message);
-        case Answer::Kind::kPlan: break;
+        case Answer::Kind::kPlan:
+            break;
     }
     mapfv::CheckOptions options;
     options.max_violations = 0;
@@ -351,26 +406,33 @@ Check check_answer(const Instance& inst, Answer answer, const mapfv::OracleResul
     if (!c.report.valid()) return set(Verdict::kInvalid, "invalid plan: " + violation);
     const long long soc = c.report.soc.value_or(-1);
     const std::string got = "SOC " + std::to_string(soc);
-    if (!solvable) return set(Verdict::kSkipped, "valid plan (" + got + "); the oracle cannot decide: " + oracle.message);
+    if (!solvable)
+        return set(Verdict::kSkipped,
+                   "valid plan (" + got + "); the oracle cannot decide: " + oracle.message);
     if (soc < oracle.soc)
-        return set(Verdict::kInvalid, "valid plan with " + got + " below the oracle's optimum " + opt +
-                                          " (a validator or oracle bug: please report)");
+        return set(Verdict::kInvalid, "valid plan with " + got + " below the oracle's optimum " +
+                                          opt + " (a validator or oracle bug: please report)");
     switch (expectation.kind) {
         case Expectation::Kind::kOptimal:
-            if (soc != oracle.soc) return set(Verdict::kSuboptimal, got + " but the optimum is " + opt);
+            if (soc != oracle.soc)
+                return set(Verdict::kSuboptimal, got + " but the optimum is " + opt);
             return set(Verdict::kPassed, "optimal, " + got);
         case Expectation::Kind::kBounded:
-            if (static_cast<double>(soc) > expectation.bound * static_cast<double>(oracle.soc) + 1e-9)
-                return set(Verdict::kSuboptimal, got + " is above " + to_string(expectation).substr(8) +
+            if (static_cast<double>(soc) >
+                expectation.bound * static_cast<double>(oracle.soc) + 1e-9)
+                return set(Verdict::kSuboptimal, got + " is above " +
+                                                     to_string(expectation).substr(8) +
                                                      " x the optimum " + opt);
             return set(Verdict::kPassed, got + " within the bound (optimum " + opt + ")");
-        case Expectation::Kind::kFeasible: return set(Verdict::kPassed, "valid, " + got + " (optimum " + opt + ")");
+        case Expectation::Kind::kFeasible:
+            return set(Verdict::kPassed, "valid, " + got + " (optimum " + opt + ")");
     }
     return c;
 }
 
 std::vector<std::pair<std::string, Solver>> variant_solvers(const std::vector<std::string>& names,
-                                                           const Limits& limits, double time_per_agent_s) {
+                                                            const Limits& limits,
+                                                            double time_per_agent_s) {
     std::vector<std::pair<std::string, Solver>> out;
     for (const std::string& name : names) {
         std::string why;

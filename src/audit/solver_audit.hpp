@@ -79,7 +79,8 @@ Solver plan_solver(std::function<std::optional<Plan>(const Instance&)> solve);
 // and makespan as claims; a limit keeps its lower bound as a claim. With
 // time_per_agent_s > 0 the time limit of a run is that many seconds per agent (at most
 // limits.time_s when set): limits that scale with the instance.
-Solver variant_solver(const SolverConfig& config, const Limits& limits, double time_per_agent_s = 0);
+Solver variant_solver(const SolverConfig& config, const Limits& limits,
+                      double time_per_agent_s = 0);
 
 // An external program, by a shell command template with the placeholders {map},
 // {scen}, {k}, {out}, {time} (the per-run time in seconds, exactly: "0.2", "1.5",
@@ -120,12 +121,12 @@ std::string format_seconds(double time_s);
 // (with {bin}, the program's path), the plan format, the blocked map characters the
 // solver uses, its timeout markers and what it promises.
 struct SolverPreset {
-    std::string name;             // "cbsh2rtc", "eecbs", "lacam3"
-    std::string command_template; // with {bin}
+    std::string name;              // "cbsh2rtc", "eecbs", "lacam3"
+    std::string command_template;  // with {bin}
     mapfv::PlanFormat format;
-    std::string blocked;          // map characters it treats as obstacles
+    std::string blocked;  // map characters it treats as obstacles
     std::vector<std::string> timeout_markers;
-    std::string expect;           // "optimal", "bounded:1.2", "feasible"
+    std::string expect;  // "optimal", "bounded:1.2", "feasible"
 };
 const std::vector<SolverPreset>& solver_presets();
 const SolverPreset* find_preset(std::string_view name);
@@ -135,8 +136,8 @@ std::string preset_names();
 // One checked answer.
 enum class Verdict : std::uint8_t {
     kPassed,
-    kTimeout,            // the solver hit its limit on a solvable instance (not a failure)
-    kSkipped,            // the oracle could not decide the instance (not run)
+    kTimeout,  // the solver hit its limit on a solvable instance (not a failure)
+    kSkipped,  // the oracle could not decide the instance (not run)
     kCrash,
     kUnreadable,         // garbage instead of a plan
     kNoPlan,             // no plan for a solvable instance
@@ -153,9 +154,9 @@ bool is_failure(Verdict verdict);
 
 struct Check {
     Verdict verdict = Verdict::kSkipped;
-    std::string message;          // one line: what is wrong (or what passed)
+    std::string message;  // one line: what is wrong (or what passed)
     Answer answer;
-    mapfv::Report report;         // the validator's report (kPlan answers)
+    mapfv::Report report;  // the validator's report (kPlan answers)
     mapfv::OracleResult oracle;
 };
 
@@ -169,6 +170,7 @@ Check check_answer(const Instance& instance, Answer answer, const mapfv::OracleR
 // The named hocbs variants (config_from_name) as solvers for audit_solvers (`hocbs
 // audit crosscheck`); throws std::invalid_argument for an unknown or unimplemented name.
 std::vector<std::pair<std::string, Solver>> variant_solvers(const std::vector<std::string>& names,
-                                                           const Limits& limits, double time_per_agent_s = 0);
+                                                            const Limits& limits,
+                                                            double time_per_agent_s = 0);
 
 }  // namespace hocbs::audit

@@ -31,7 +31,8 @@ Instance tiny_grid(Choices& choices, const TinyLimits& limits) {
     const int w = choices.in_range(1, limits.max_width + 1);
     // A 1x1 grid is too small: a single column needs at least two rows.
     const int min_h = (w == 1 && limits.max_height >= 2) ? 2 : 1;
-    const int h = w == 1 && limits.max_height < 2 ? 1 : choices.in_range(min_h, limits.max_height + 1);
+    const int h =
+        w == 1 && limits.max_height < 2 ? 1 : choices.in_range(min_h, limits.max_height + 1);
     const int obstacle_pct = choices.in_range(0, 41);
     std::vector<bool> blocked(static_cast<std::size_t>(w * h));
     for (auto&& b : blocked) b = choices.in_range(0, 100) < obstacle_pct;
@@ -73,8 +74,10 @@ std::optional<Instance> corridor_with_pockets(Choices& choices, const TinyLimits
         return inst;
     }
     // Agent i goes left -> right for even i, right -> left for odd i.
-    const std::vector<Cell> ls = draw_distinct(choices, left, k), rs = draw_distinct(choices, right, k);
-    const std::vector<Cell> lg = draw_distinct(choices, left, k), rg = draw_distinct(choices, right, k);
+    const std::vector<Cell> ls = draw_distinct(choices, left, k),
+                            rs = draw_distinct(choices, right, k);
+    const std::vector<Cell> lg = draw_distinct(choices, left, k),
+                            rg = draw_distinct(choices, right, k);
     for (int i = 0; i < k; ++i) {
         inst.starts.push_back(i % 2 == 0 ? ls[i] : rs[i]);
         inst.goals.push_back(i % 2 == 0 ? rg[i] : lg[i]);
@@ -87,7 +90,7 @@ namespace {
 // Agents on a one-cell-wide path (a row, or a column) whose goals reverse their order:
 // on a path agents can follow each other but never pass, so this has no solution.
 Instance reversed_order_on_a_path(Choices& choices, const TinyLimits& limits) {
-    const bool horizontal = limits.max_height < 2 ? true
+    const bool horizontal = limits.max_height < 2  ? true
                             : limits.max_width < 2 ? false
                                                    : choices.either(0, 1) == 0;
     const int side = horizontal ? limits.max_width : limits.max_height;
@@ -106,7 +109,8 @@ Instance reversed_order_on_a_path(Choices& choices, const TinyLimits& limits) {
     Instance inst;
     inst.grid = Grid(w, h, blocked);
     const int k = choices.in_range(2, std::min({3, limits.max_agents, len}) + 1);
-    std::vector<Cell> starts = draw_distinct(choices, path, k), goals = draw_distinct(choices, path, k);
+    std::vector<Cell> starts = draw_distinct(choices, path, k),
+                      goals = draw_distinct(choices, path, k);
     std::sort(starts.begin(), starts.end());
     std::sort(goals.begin(), goals.end());
     inst.starts = starts;
@@ -126,7 +130,8 @@ Instance goal_behind_a_wall(Choices& choices, const TinyLimits& limits) {
     inst.grid = Grid(w, h, blocked);
     const Grid& g = inst.grid;
     const std::vector<Cell> free = g.free_cells();
-    const int k = cap_agents(static_cast<int>(free.size()) - 1, choices.in_range(1, limits.max_agents + 1));
+    const int k =
+        cap_agents(static_cast<int>(free.size()) - 1, choices.in_range(1, limits.max_agents + 1));
     inst.starts = draw_distinct(choices, free, k);
     std::vector<Cell> other_side;
     const bool start_left = g.point(inst.starts[0]).x < wall;
@@ -144,18 +149,23 @@ Instance goal_behind_a_wall(Choices& choices, const TinyLimits& limits) {
 }  // namespace
 
 std::optional<Instance> infeasible_instance(Choices& choices, const TinyLimits& limits) {
-    const bool path_ok = limits.max_agents >= 2 && std::max(limits.max_width, limits.max_height) >= 2;
+    const bool path_ok =
+        limits.max_agents >= 2 && std::max(limits.max_width, limits.max_height) >= 2;
     const bool wall_ok = limits.max_width >= 3;
     if (!path_ok && !wall_ok) return std::nullopt;
-    if (path_ok && (!wall_ok || choices.in_range(0, 3) < 2)) return reversed_order_on_a_path(choices, limits);
+    if (path_ok && (!wall_ok || choices.in_range(0, 3) < 2))
+        return reversed_order_on_a_path(choices, limits);
     return goal_behind_a_wall(choices, limits);
 }
 
 const char* to_string(TinyKind kind) {
     switch (kind) {
-        case TinyKind::kGrid: return "grid";
-        case TinyKind::kCorridor: return "corridor";
-        case TinyKind::kInfeasible: return "infeasible";
+        case TinyKind::kGrid:
+            return "grid";
+        case TinyKind::kCorridor:
+            return "corridor";
+        case TinyKind::kInfeasible:
+            return "infeasible";
     }
     return "?";
 }
@@ -194,7 +204,9 @@ TinyCase tiny_case(std::uint64_t seed, std::size_t index, const TinyLimits& limi
 
 std::optional<TinyLimits> tiny_limits_for_size(const std::string& text) {
     const auto x = text.find('x');
-    if (x == std::string::npos || x == 0 || x + 1 == text.size() || x > 2 || text.size() - x - 1 > 2) return std::nullopt;
+    if (x == std::string::npos || x == 0 || x + 1 == text.size() || x > 2 ||
+        text.size() - x - 1 > 2)
+        return std::nullopt;
     for (std::size_t i = 0; i < text.size(); ++i)
         if (i != x && (text[i] < '0' || text[i] > '9')) return std::nullopt;
     const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));

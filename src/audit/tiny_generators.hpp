@@ -21,7 +21,7 @@ namespace hocbs::audit {
 // Where a generator gets its random choices from. Each generator asks for them in a
 // fixed order, so a source that replays choices (RapidCheck) can also shrink them.
 class Choices {
-public:
+  public:
     virtual ~Choices() = default;
     virtual int in_range(int lo, int hi) = 0;      // uniform in [lo, hi); requires lo < hi
     virtual std::size_t index(std::size_t n) = 0;  // uniform in [0, n); requires n > 0
@@ -30,13 +30,15 @@ public:
 
 // Choices from a seeded portable Rng: the same instances on every platform.
 class SeededChoices final : public Choices {
-public:
+  public:
     explicit SeededChoices(std::uint64_t seed) : rng_(seed) {}
     int in_range(int lo, int hi) override { return lo + rng_.below(hi - lo); }
-    std::size_t index(std::size_t n) override { return static_cast<std::size_t>(rng_.below(std::uint64_t{n})); }
+    std::size_t index(std::size_t n) override {
+        return static_cast<std::size_t>(rng_.below(std::uint64_t{n}));
+    }
     int either(int a, int b) override { return rng_.coin() ? b : a; }
 
-private:
+  private:
     gen::Rng rng_;
 };
 
@@ -83,8 +85,8 @@ const char* to_string(TinyKind kind);  // "grid", "corridor", "infeasible"
 struct TinyCase {
     Instance instance;
     TinyKind kind = TinyKind::kGrid;
-    std::uint64_t seed = 0;   // the campaign seed
-    std::size_t index = 0;    // the case number within the campaign (0-based)
+    std::uint64_t seed = 0;  // the campaign seed
+    std::size_t index = 0;   // the case number within the campaign (0-based)
 };
 
 // Case `index` of the campaign with seed `seed`: about half random grids, a third

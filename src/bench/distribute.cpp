@@ -11,7 +11,6 @@
 
 namespace hocbs::bench {
 
-
 std::string job_command(const Job& job, const std::string& hocbs, const std::string& parts_dir,
                         std::size_t index) {
     char name[32];
@@ -19,7 +18,9 @@ std::string job_command(const Job& job, const std::string& hocbs, const std::str
     char limit[64];
     std::snprintf(limit, sizeof limit, "%g", job.time_limit_s);
     std::string cmd = process::shell_quote(hocbs) + " bench run-one";
-    auto arg = [&](const char* flag, const std::string& value) { cmd += std::string(" ") + flag + " " + process::shell_quote(value); };
+    auto arg = [&](const char* flag, const std::string& value) {
+        cmd += std::string(" ") + flag + " " + process::shell_quote(value);
+    };
     arg("--suite", job.suite);
     arg("--map-name", job.map_name);
     arg("--scen-name", job.scen);
@@ -37,23 +38,29 @@ std::string job_command(const Job& job, const std::string& hocbs, const std::str
     return cmd;
 }
 
-std::string job_list(const std::vector<Job>& jobs, const std::string& hocbs, const std::string& parts_dir) {
+std::string job_list(const std::vector<Job>& jobs, const std::string& hocbs,
+                     const std::string& parts_dir) {
     std::string out;
-    for (std::size_t i = 0; i < jobs.size(); ++i) out += job_command(jobs[i], hocbs, parts_dir, i) + "\n";
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+        out += job_command(jobs[i], hocbs, parts_dir, i) + "\n";
     return out;
 }
 
 std::string slurm_script(const SlurmOptions& o) {
     const std::size_t tasks_wanted = std::max<std::size_t>(1, o.max_array_tasks);
-    const std::size_t chunk = std::max<std::size_t>(1, (o.num_jobs + tasks_wanted - 1) / tasks_wanted);
+    const std::size_t chunk =
+        std::max<std::size_t>(1, (o.num_jobs + tasks_wanted - 1) / tasks_wanted);
     const std::size_t tasks = std::max<std::size_t>(1, (o.num_jobs + chunk - 1) / chunk);
     // Each run gets its time limit plus slack for loading and validation.
-    const long long minutes = static_cast<long long>(std::ceil(chunk * (o.time_limit_s * 1.5 + 60) / 60.0));
-    std::string s = "#!/bin/bash\n"
-                    "# Slurm job array written by `hocbs bench --slurm`: each task runs " +
-                    std::to_string(chunk) + " consecutive line(s) of the job list.\n"
-                    "# Submit: sbatch THIS_FILE; afterwards: hocbs bench merge " + process::shell_quote(o.parts_dir) +
-                    " -o RESULTS.csv\n";
+    const long long minutes =
+        static_cast<long long>(std::ceil(chunk * (o.time_limit_s * 1.5 + 60) / 60.0));
+    std::string s =
+        "#!/bin/bash\n"
+        "# Slurm job array written by `hocbs bench --slurm`: each task runs " +
+        std::to_string(chunk) +
+        " consecutive line(s) of the job list.\n"
+        "# Submit: sbatch THIS_FILE; afterwards: hocbs bench merge " +
+        process::shell_quote(o.parts_dir) + " -o RESULTS.csv\n";
     s += "#SBATCH --job-name=" + o.job_name + "\n";
     s += "#SBATCH --array=0-" + std::to_string(tasks - 1) + "\n";
     s += "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";

@@ -16,12 +16,13 @@ std::string job_command(const Job& job, const std::string& hocbs, const std::str
                         std::size_t index);
 
 // The job list text: one command per line.
-std::string job_list(const std::vector<Job>& jobs, const std::string& hocbs, const std::string& parts_dir);
+std::string job_list(const std::vector<Job>& jobs, const std::string& hocbs,
+                     const std::string& parts_dir);
 
 struct SlurmOptions {
     std::string job_name = "hocbs-bench";
-    std::string jobs_file;     // absolute path of the job list
-    std::string parts_dir;     // where parts and Slurm logs go
+    std::string jobs_file;  // absolute path of the job list
+    std::string parts_dir;  // where parts and Slurm logs go
     std::size_t num_jobs = 0;
     std::size_t max_array_tasks = 1000;  // Slurm's usual MaxArraySize is 1001
     double time_limit_s = 60;            // per run

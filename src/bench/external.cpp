@@ -2,12 +2,11 @@
 // deadline, the peak memory), and reading its CSV and plan into a result row.
 #include "bench/external.hpp"
 
-
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,12 +17,12 @@
 #include <mapfv/input_error.hpp>
 #include <mapfv/plan.hpp>
 
-#include "io/text_files.hpp"
-#include "process/subprocess.hpp"
 #include "audit/validation.hpp"
 #include "bench/runner.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
+#include "io/text_files.hpp"
+#include "process/subprocess.hpp"
 
 namespace hocbs::bench {
 
@@ -60,9 +59,22 @@ const std::string& cbsh2rtc_solver_name() {
     return name;
 }
 
-std::vector<std::string> cbsh2rtc_argv(const Job& job, const std::string& csv_file, const std::string& paths_file) {
-    return {job.external_bin, "-m", job.map_path, "-a", job.scen_path, "-k", std::to_string(job.k),
-            "-t", format_seconds(job.time_limit_s), "-o", csv_file, "--outputPaths=" + paths_file, "-s", "1"};
+std::vector<std::string> cbsh2rtc_argv(const Job& job, const std::string& csv_file,
+                                       const std::string& paths_file) {
+    return {job.external_bin,
+            "-m",
+            job.map_path,
+            "-a",
+            job.scen_path,
+            "-k",
+            std::to_string(job.k),
+            "-t",
+            format_seconds(job.time_limit_s),
+            "-o",
+            csv_file,
+            "--outputPaths=" + paths_file,
+            "-s",
+            "1"};
 }
 
 RunRecord cbsh2rtc_record(const Job& job, const std::string& csv, const std::string& csv_name,
@@ -74,25 +86,32 @@ RunRecord cbsh2rtc_record(const Job& job, const std::string& csv, const std::str
     while (std::getline(in, line)) {
         ++line_no;
         if (trim(line).empty()) continue;
-        if (header.empty()) header = line;
-        else last = line, last_no = line_no;
+        if (header.empty())
+            header = line;
+        else
+            last = line, last_no = line_no;
     }
     if (header.empty()) throw InputError(csv_name, 0, "empty (not a CBSH2-RTC results file)");
     if (last.empty()) throw InputError(csv_name, line_no, "no result row after the header");
     const std::vector<std::string> names = split_commas(header), values = split_commas(last);
     std::map<std::string, std::string> field;
-    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) field[trim(names[i])] = trim(values[i]);
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
+        field[trim(names[i])] = trim(values[i]);
     auto number = [&](const char* name) -> double {
         const auto it = field.find(name);
         if (it == field.end())
-            throw InputError(csv_name, 1, "no column \"" + std::string(name) + "\" (not a CBSH2-RTC results file)");
+            throw InputError(
+                csv_name, 1,
+                "no column \"" + std::string(name) + "\" (not a CBSH2-RTC results file)");
         try {
             std::size_t used = 0;
             const double v = std::stod(it->second, &used);
             if (used != it->second.size() || !std::isfinite(v)) throw std::invalid_argument("");
             return v;
         } catch (const std::exception&) {
-            throw InputError(csv_name, last_no, "column \"" + std::string(name) + "\" is \"" + it->second + "\", not a number");
+            throw InputError(
+                csv_name, last_no,
+                "column \"" + std::string(name) + "\" is \"" + it->second + "\", not a number");
         }
     };
     r.runtime_s = number("runtime");
@@ -107,7 +126,8 @@ RunRecord cbsh2rtc_record(const Job& job, const std::string& csv, const std::str
     }
     if (paths.empty()) {
         r.status = "error";
-        r.reason = "it reports a solution cost of " + std::to_string(cost) + " but wrote no paths (" + paths_name + ")";
+        r.reason = "it reports a solution cost of " + std::to_string(cost) +
+                   " but wrote no paths (" + paths_name + ")";
         return r;
     }
     r.status = "optimal";
@@ -129,7 +149,8 @@ RunRecord cbsh2rtc_record(const Job& job, const std::string& csv, const std::str
 
 RunRecord run_external(const Job& job) {
     std::string dir_template = (fs::temp_directory_path() / "hocbs-bench-XXXXXX").string();
-    if (!::mkdtemp(dir_template.data())) throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
+    if (!::mkdtemp(dir_template.data()))
+        throw std::runtime_error(std::string("mkdtemp: ") + std::strerror(errno));
     const fs::path dir = dir_template;
     const std::string csv = (dir / "result.csv").string(), paths = (dir / "paths.txt").string();
     const std::string out = (dir / "output.txt").string();
@@ -144,7 +165,8 @@ RunRecord run_external(const Job& job) {
         if (run.timed_out) {
             r.status = "timeout";
             r.runtime_s = wall;
-            r.reason = "killed after " + format_seconds(wall) + " s (it ran past its own time limit)";
+            r.reason =
+                "killed after " + format_seconds(wall) + " s (it ran past its own time limit)";
         } else if (run.signaled) {
             r.status = "crashed";
             r.runtime_s = wall;
@@ -152,9 +174,11 @@ RunRecord run_external(const Job& job) {
         } else if (!fs::exists(csv)) {
             r.status = "error";
             r.runtime_s = wall;
-            r.reason = "exit status " + std::to_string(run.code) + ", no results file: " + tail_lines(out, 3);
+            r.reason = "exit status " + std::to_string(run.code) +
+                       ", no results file: " + tail_lines(out, 3);
         } else {
-            r = cbsh2rtc_record(job, read_small_file(csv), csv, read_small_file(paths, std::size_t{1} << 30), paths);
+            r = cbsh2rtc_record(job, read_small_file(csv), csv,
+                                read_small_file(paths, std::size_t{1} << 30), paths);
         }
     } catch (const InputError& e) {
         r.status = "error";

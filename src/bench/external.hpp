@@ -18,7 +18,8 @@ const std::string& cbsh2rtc_solver_name();
 
 // The command line of one CBSH2-RTC run (argv; no shell): its default configuration
 // (WDG + GR + GC + T + BP), the job's time limit, its CSV and its paths.
-std::vector<std::string> cbsh2rtc_argv(const Job& job, const std::string& csv_file, const std::string& paths_file);
+std::vector<std::string> cbsh2rtc_argv(const Job& job, const std::string& csv_file,
+                                       const std::string& paths_file);
 
 // What a CBSH2-RTC run left, as a result row: `csv` is the text of its -o file ("" if
 // none), `paths` that of its --outputPaths file. Status optimal when it reports a

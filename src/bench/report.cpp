@@ -32,7 +32,10 @@ std::string fixed(double v, int digits) {
 // A map name as a file stem (they are already; this guards odd characters).
 std::string stem(const std::string& s) {
     std::string out;
-    for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+    for (char c : s)
+        out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')
+                   ? c
+                   : '_';
     return out.empty() ? "map" : out;
 }
 
@@ -46,7 +49,9 @@ std::string gp_quote(const std::string& s) {
 }
 
 // Writes one report file (write_report checked first that none is its input).
-void write_text(const fs::path& p, const std::string& text) { write_file_atomically(p.string(), text); }
+void write_text(const fs::path& p, const std::string& text) {
+    write_file_atomically(p.string(), text);
+}
 
 // Solver names in the order of the variant table, then the rest alphabetically.
 std::vector<std::string> ordered_solvers(const std::set<std::string>& present) {
@@ -66,7 +71,8 @@ struct Cellstats {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> default_comparisons(const std::vector<RunRecord>& records) {
+std::vector<std::pair<std::string, std::string>> default_comparisons(
+    const std::vector<RunRecord>& records) {
     std::set<std::string> present;
     for (const RunRecord& r : records) present.insert(r.solver);
     std::vector<std::pair<std::string, std::string>> out;
@@ -107,7 +113,8 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
         if (r.status == "crashed") ++crashed;
         if (r.status == "error") ++errors;
     }
-    const auto comparisons = options.compare.empty() ? default_comparisons(records) : options.compare;
+    const auto comparisons =
+        options.compare.empty() ? default_comparisons(records) : options.compare;
     // Every file the report writes (gnuplot's included), checked before any is written:
     // none may be the results it is made from.
     {
@@ -125,9 +132,13 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
     if (!options.source.empty()) md << "Results: `" << options.source << "`, ";
     int solved_total = 0;
     for (const RunRecord& r : records) solved_total += r.solved() ? 1 : 0;
-    md << records.size() << " runs, " << solved_total << " solved (optimal, plan accepted by the validator)";
-    md << ", " << invalid << " with an invalid plan, " << crashed << " crashed, " << errors << " errors.\n\n";
-    if (invalid > 0) md << "**" << invalid << " plans were rejected by the validator: see the `violation` column.**\n\n";
+    md << records.size() << " runs, " << solved_total
+       << " solved (optimal, plan accepted by the validator)";
+    md << ", " << invalid << " with an invalid plan, " << crashed << " crashed, " << errors
+       << " errors.\n\n";
+    if (invalid > 0)
+        md << "**" << invalid
+           << " plans were rejected by the validator: see the `violation` column.**\n\n";
     {
         // Over all maps: solved / runs per variant (e.g. "solves 62 of movingai-100").
         std::map<std::string, std::pair<int, int>> overall;
@@ -154,10 +165,11 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
                 md << side_by_side_markdown(compare_solvers(records, cbsh2rtc_solver_name(), v));
                 const std::string name = stem(v) + "-vs-" + stem(cbsh2rtc_solver_name()) + ".csv";
                 refuse_to_overwrite_inputs({(options.out_dir / name).string()}, {options.source});
-                write_text(options.out_dir / name, side_by_side_csv(records, cbsh2rtc_solver_name(), v));
+                write_text(options.out_dir / name,
+                           side_by_side_csv(records, cbsh2rtc_solver_name(), v));
                 outcome.files.push_back(name);
-                md << "Per instance: [`" << name << "`](" << name << ") (a = " << cbsh2rtc_solver_name() << ", b = " << v
-                   << ").\n\n";
+                md << "Per instance: [`" << name << "`](" << name
+                   << ") (a = " << cbsh2rtc_solver_name() << ", b = " << v << ").\n\n";
             }
         }
     }
@@ -175,7 +187,8 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
         // Data: k, then success rate (%) and mean runtime (s) per solver.
         std::ostringstream dat;
         dat << "# agents";
-        for (const std::string& v : solvers) dat << " \"" << v << " success%\" \"" << v << " runtime_s\"";
+        for (const std::string& v : solvers)
+            dat << " \"" << v << " success%\" \"" << v << " runtime_s\"";
         dat << "\n";
         for (int k : ks[map]) {
             dat << k;
@@ -194,21 +207,28 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
         outcome.files.push_back(s + ".dat");
         for (int plot = 0; plot < 2; ++plot) {
             const bool success = plot == 0;
-            gp << "\nset output " << gp_quote(s + (success ? "-success.png" : "-runtime.png")) << "\n";
-            gp << "set title " << gp_quote(map + (success ? ": success rate" : ": average runtime (unsolved runs count their runtime)")) << "\n";
+            gp << "\nset output " << gp_quote(s + (success ? "-success.png" : "-runtime.png"))
+               << "\n";
+            gp << "set title "
+               << gp_quote(map + (success
+                                      ? ": success rate"
+                                      : ": average runtime (unsolved runs count their runtime)"))
+               << "\n";
             gp << "set ylabel " << gp_quote(success ? "solved (%)" : "runtime (s)") << "\n";
-            gp << (success ? "unset logscale y\nset yrange [0:105]\n" : "set logscale y\nset autoscale y\n");
+            gp << (success ? "unset logscale y\nset yrange [0:105]\n"
+                           : "set logscale y\nset autoscale y\n");
             gp << "plot ";
             for (std::size_t i = 0; i < solvers.size(); ++i) {
-                gp << (i ? ", \\\n     " : "") << gp_quote(s + ".dat") << " using 1:"
-                   << (success ? 2 + 2 * i : 3 + 2 * i) << " with linespoints title " << gp_quote(solvers[i]);
+                gp << (i ? ", \\\n     " : "") << gp_quote(s + ".dat")
+                   << " using 1:" << (success ? 2 + 2 * i : 3 + 2 * i) << " with linespoints title "
+                   << gp_quote(solvers[i]);
             }
             gp << "\n";
         }
 
         md << "## " << map << "\n\n";
-        md << "![" << map << " success rate](" << s << "-success.png) ![" << map << " runtime](" << s
-           << "-runtime.png)\n\n";
+        md << "![" << map << " success rate](" << s << "-success.png) ![" << map << " runtime]("
+           << s << "-runtime.png)\n\n";
         md << "Solved / runs:\n\n| agents |";
         for (const std::string& v : solvers) md << ' ' << v << " |";
         md << "\n|---:|";
@@ -218,8 +238,10 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
             md << "| " << k << " |";
             for (const std::string& v : solvers) {
                 const auto it = per_solver.at(v).find(k);
-                if (it == per_solver.at(v).end()) md << " - |";
-                else md << ' ' << it->second.solved << '/' << it->second.runs << " |";
+                if (it == per_solver.at(v).end())
+                    md << " - |";
+                else
+                    md << ' ' << it->second.solved << '/' << it->second.runs << " |";
             }
             md << "\n";
         }
@@ -244,7 +266,10 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
                 if (r.solver == a) solved_a[inst] = &r;
                 if (r.solver == b) solved_b[inst] = &r;
             }
-            struct Acc { int cases = 0; double rt_a = 0, rt_b = 0, n_a = 0, n_b = 0; };
+            struct Acc {
+                int cases = 0;
+                double rt_a = 0, rt_b = 0, n_a = 0, n_b = 0;
+            };
             std::map<int, Acc> acc;
             for (const auto& [inst, ra] : solved_a) {
                 const auto it = solved_b.find(inst);
@@ -258,8 +283,8 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
             }
             md << "### " << a << " vs " << b << " (as the paper's Table 1)\n\n";
             md << "Instances solved by both; average runtime (s) and CT nodes expanded.\n\n";
-            md << "| Agents | Cases | " << a << " Runtime | " << a << " Nodes | " << b << " Runtime | " << b
-               << " Nodes |\n|---:|---:|---:|---:|---:|---:|\n";
+            md << "| Agents | Cases | " << a << " Runtime | " << a << " Nodes | " << b
+               << " Runtime | " << b << " Nodes |\n|---:|---:|---:|---:|---:|---:|\n";
             for (int k : ks[map]) {
                 const auto it = acc.find(k);
                 if (it == acc.end()) {
@@ -279,7 +304,8 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
 
     // Render with gnuplot, as a subprocess in out_dir.
     if (options.gnuplot.empty()) {
-        outcome.note = "gnuplot not run (as asked): run `gnuplot plots.gp` in " + options.out_dir.string();
+        outcome.note =
+            "gnuplot not run (as asked): run `gnuplot plots.gp` in " + options.out_dir.string();
     } else {
         const std::string dir = options.out_dir.string();
         process::Command command;
@@ -291,10 +317,13 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
         const process::Outcome run = process::run(command);
         if (!run.signaled && run.code == 127) {
             outcome.note = "gnuplot (" + options.gnuplot +
-                           ") is not installed: wrote the .dat files and plots.gp; install gnuplot-nox and run "
-                           "`gnuplot plots.gp` in " + dir;
+                           ") is not installed: wrote the .dat files and plots.gp; install "
+                           "gnuplot-nox and run "
+                           "`gnuplot plots.gp` in " +
+                           dir;
         } else if (!run.exited_ok()) {
-            outcome.note = std::string("gnuplot failed") + (run.timed_out ? " (stopped after 300 s)" : "") + ": see " +
+            outcome.note = std::string("gnuplot failed") +
+                           (run.timed_out ? " (stopped after 300 s)" : "") + ": see " +
                            (options.out_dir / "gnuplot.log").string();
         } else {
             outcome.plotted = true;

@@ -43,7 +43,8 @@ std::vector<std::pair<int, std::vector<std::string>>> split_csv(const std::strin
     };
     auto end_record = [&] {
         end_field();
-        if (!(fields.size() == 1 && fields[0].empty())) records.emplace_back(record_line, std::move(fields));
+        if (!(fields.size() == 1 && fields[0].empty()))
+            records.emplace_back(record_line, std::move(fields));
         fields.clear();
     };
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -55,7 +56,8 @@ std::vector<std::pair<int, std::vector<std::string>>> split_csv(const std::strin
                     ++i;
                 } else {
                     in_quotes = false;
-                    if (i + 1 < text.size() && text[i + 1] != ',' && text[i + 1] != '\n' && text[i + 1] != '\r')
+                    if (i + 1 < text.size() && text[i + 1] != ',' && text[i + 1] != '\n' &&
+                        text[i + 1] != '\r')
                         throw InputError(file, line, "unexpected character after a closing quote");
                 }
             } else {
@@ -104,14 +106,14 @@ std::string RunRecord::key() const {
 
 const std::vector<std::string>& results_columns() {
     static const std::vector<std::string> columns = [] {
-        std::vector<std::string> c = {"suite",       "map",         "scen",         "instance",
-                                      "k",           "solver",      "status",       "valid",
-                                      "violation",   "soc",         "makespan",     "lower_bound",
-                                      "runtime_s",   "ct_expanded", "ct_generated", "ll_expanded",
-                                      "ll_calls"};
+        std::vector<std::string> c = {
+            "suite",     "map",         "scen",         "instance",    "k",        "solver",
+            "status",    "valid",       "violation",    "soc",         "makespan", "lower_bound",
+            "runtime_s", "ct_expanded", "ct_generated", "ll_expanded", "ll_calls"};
         for (int i = 0; i < kNumConflictClasses; ++i) c.push_back(class_column("classified_", i));
         for (int i = 0; i < kNumConflictClasses; ++i) c.push_back(class_column("split_on_", i));
-        for (const char* s : {"peak_memory_bytes", "time_limit_s", "reason", "host"}) c.push_back(s);
+        for (const char* s : {"peak_memory_bytes", "time_limit_s", "reason", "host"})
+            c.push_back(s);
         return c;
     }();
     return columns;
@@ -173,16 +175,18 @@ std::vector<RunRecord> parse_results(const std::string& text, const std::string&
     }
     for (const char* required : {"suite", "map", "scen", "k", "solver", "status"}) {
         if (!index.count(required))
-            throw InputError(file, records[0].first,
-                             std::string("missing column '") + required + "' (not a hocbs bench results file?)");
+            throw InputError(
+                file, records[0].first,
+                std::string("missing column '") + required + "' (not a hocbs bench results file?)");
     }
     std::vector<RunRecord> out;
     for (std::size_t n = 1; n < records.size(); ++n) {
         const int line = records[n].first;  // (no structured binding: clang 14 cannot
-        const auto& f = records[n].second;   // capture one in the lambdas below)
+        const auto& f = records[n].second;  // capture one in the lambdas below)
         if (f.size() != header.size())
-            throw InputError(file, line, "expected " + std::to_string(header.size()) + " fields, got " +
-                                             std::to_string(f.size()));
+            throw InputError(file, line,
+                             "expected " + std::to_string(header.size()) + " fields, got " +
+                                 std::to_string(f.size()));
         auto get = [&](const std::string& col) -> const std::string* {
             const auto it = index.find(col);
             return it == index.end() ? nullptr : &f[it->second];
@@ -192,7 +196,8 @@ std::vector<RunRecord> parse_results(const std::string& text, const std::string&
         };
         auto num = [&](const std::string& col, auto& field) {
             const std::string* v = get(col);
-            if (v && !v->empty()) field = parse_number<std::decay_t<decltype(field)>>(*v, file, line, col);
+            if (v && !v->empty())
+                field = parse_number<std::decay_t<decltype(field)>>(*v, file, line, col);
         };
         RunRecord r;
         str("suite", r.suite);

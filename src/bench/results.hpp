@@ -17,9 +17,9 @@ namespace hocbs::bench {
 
 struct RunRecord {
     std::string suite;
-    std::string map;        // map stem
-    std::string scen;       // scenario path (relative to its root)
-    std::string instance;   // instance id
+    std::string map;       // map stem
+    std::string scen;      // scenario path (relative to its root)
+    std::string instance;  // instance id
     int k = 0;
     std::string solver;
     // optimal, timeout, node_limit, memory_limit, infeasible (the solver's statuses), or

@@ -18,12 +18,12 @@
 
 #include "audit/validation.hpp"
 #include "bench/external.hpp"
-#include "ct/proof_log.hpp"
 #include "cbs/search.hpp"
-#include "process/child_processes.hpp"
+#include "ct/proof_log.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
 #include "io/output_files.hpp"
+#include "process/child_processes.hpp"
 
 namespace hocbs::bench {
 
@@ -41,7 +41,6 @@ std::string hms(double s) {
     std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", t / 3600, t / 60 % 60, t % 60);
     return buf;
 }
-
 
 struct Running {
     Job job;
@@ -108,8 +107,10 @@ RunRecord run_job(const Job& job, bool exiting) {
         }
         const Result result = solve(instance, *config, limits);
         if (proof && result.proof_tree == ProofLog::kMainTree) {
-            if (result.status == SolveStatus::kOptimal) proof->claim_optimal(result.soc, result.plan);
-            else if (result.status == SolveStatus::kTimeout || result.status == SolveStatus::kNodeLimit)
+            if (result.status == SolveStatus::kOptimal)
+                proof->claim_optimal(result.soc, result.plan);
+            else if (result.status == SolveStatus::kTimeout ||
+                     result.status == SolveStatus::kNodeLimit)
                 proof->claim_lower_bound(result.lower_bound);
             if (proof->has_claim()) {
                 std::ostringstream text;
@@ -149,7 +150,8 @@ RunRecord run_job(const Job& job, bool exiting) {
 
 std::string format_progress(const Progress& p) {
     std::string out = std::to_string(p.done) + "/" + std::to_string(p.total) + " runs, " +
-                      std::to_string(p.running) + " running, elapsed " + hms(p.elapsed_s) + ", ETA ";
+                      std::to_string(p.running) + " running, elapsed " + hms(p.elapsed_s) +
+                      ", ETA ";
     out += p.eta_s < 0 ? std::string("?") : hms(p.eta_s);
     return out;
 }
@@ -171,7 +173,9 @@ void run_jobs(const std::vector<Job>& jobs, const RunOptions& options) {
         p.running = running.size();
         p.elapsed_s = seconds_since(start);
         // Remaining runs at the mean time per finished run, shared by the processes.
-        if (done > 0) p.eta_s = p.elapsed_s / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
+        if (done > 0)
+            p.eta_s =
+                p.elapsed_s / static_cast<double>(done) * static_cast<double>(jobs.size() - done);
         options.on_progress(p);
         last_progress = Clock::now();
     };
@@ -182,7 +186,8 @@ void run_jobs(const std::vector<Job>& jobs, const RunOptions& options) {
         bool have = false;
         if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !run.output.empty()) {
             try {
-                std::vector<RunRecord> rows = parse_results(csv_header() + "\n" + run.output, "(run)");
+                std::vector<RunRecord> rows =
+                    parse_results(csv_header() + "\n" + run.output, "(run)");
                 if (rows.size() == 1) {
                     record = std::move(rows[0]);
                     have = true;
@@ -197,10 +202,12 @@ void run_jobs(const std::vector<Job>& jobs, const RunOptions& options) {
             if (run.killed)
                 record.reason = "killed after " + hms(record.runtime_s) + " (hard limit)";
             else if (WIFSIGNALED(status))
-                record.reason = std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
+                record.reason = std::string("killed by signal ") +
+                                std::to_string(WTERMSIG(status)) + " (" +
                                 strsignal(WTERMSIG(status)) + ")";
             else
-                record.reason = "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                record.reason = "exit status " +
+                                std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
                                 " without a result";
         }
         ::close(run.fd);
@@ -217,7 +224,8 @@ void run_jobs(const std::vector<Job>& jobs, const RunOptions& options) {
             const Job& job = jobs[pending.front()];
             pending.pop_front();
             int fds[2];
-            if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+            if (::pipe(fds) != 0)
+                throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
             std::fflush(nullptr);
             const pid_t parent = ::getpid();
             const pid_t pid = ::fork();
@@ -251,7 +259,8 @@ void run_jobs(const std::vector<Job>& jobs, const RunOptions& options) {
             owners.push_back(pid);
         }
         const int ready = ::poll(polls.data(), polls.size(), 250);
-        if (ready < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+        if (ready < 0 && errno != EINTR)
+            throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
         for (std::size_t i = 0; ready > 0 && i < polls.size(); ++i) {
             if (!(polls[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
             Running& r = running.at(owners[i]);
@@ -268,7 +277,8 @@ void run_jobs(const std::vector<Job>& jobs, const RunOptions& options) {
         }
         // The watchdog.
         for (auto& [pid, r] : running) {
-            const double hard = options.hard_limit_factor * r.job.time_limit_s + options.hard_limit_slack_s;
+            const double hard =
+                options.hard_limit_factor * r.job.time_limit_s + options.hard_limit_slack_s;
             if (!r.killed && seconds_since(r.started) > hard) {
                 ::kill(pid, SIGKILL);
                 r.killed = true;

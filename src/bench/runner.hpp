@@ -22,11 +22,11 @@ namespace hocbs::bench {
 RunRecord run_job(const Job& job, bool exiting = false);
 
 struct Progress {
-    std::size_t done = 0;     // finished in this session
-    std::size_t total = 0;    // to run in this session
+    std::size_t done = 0;   // finished in this session
+    std::size_t total = 0;  // to run in this session
     std::size_t running = 0;
     double elapsed_s = 0;
-    double eta_s = -1;        // estimated remaining time; < 0 when unknown
+    double eta_s = -1;  // estimated remaining time; < 0 when unknown
 };
 // "12/96 runs, 2 running, elapsed 0:01:23, ETA 0:10:01".
 std::string format_progress(const Progress& p);
@@ -37,8 +37,9 @@ struct RunOptions {
     // hard_limit_slack_s seconds is killed and recorded as crashed.
     double hard_limit_factor = 2.0;
     double hard_limit_slack_s = 60;
-    std::function<void(const RunRecord&)> on_record;   // called in job completion order
-    std::function<void(const Progress&)> on_progress;  // after each completion, and about once a second
+    std::function<void(const RunRecord&)> on_record;  // called in job completion order
+    std::function<void(const Progress&)>
+        on_progress;  // after each completion, and about once a second
 };
 
 // Runs the jobs (in order of starting; records arrive as runs finish).

@@ -12,9 +12,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "audit/command_template.hpp"
 #include "bench/external.hpp"
 #include "ct/solver_config.hpp"
-#include "audit/command_template.hpp"
 #include "gen/generators.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
@@ -79,7 +79,8 @@ std::vector<long long> get_int_list(const std::string& file, const std::string& 
             fail(file, where, "a range needs \"from\" and \"to\"");
         const long long from = get_int(file, where + ".from", j["from"], min);
         const long long to = get_int(file, where + ".to", j["to"], from);
-        const long long step = j.contains("step") ? get_int(file, where + ".step", j["step"], 1) : 1;
+        const long long step =
+            j.contains("step") ? get_int(file, where + ".step", j["step"], 1) : 1;
         if ((to - from) / step > 1000000) fail(file, where, "range too large");
         for (long long v = from; v <= to; v += step) out.push_back(v);
     } else {
@@ -104,8 +105,10 @@ bool has_glob(const std::string& s) { return s.find_first_of("*?[") != std::stri
 
 std::string missing_data_hint(const fs::path& root) {
     return " (benchmark root " + root.string() +
-           ": set HOCBS_BENCHMARKS to the folder holding movingai/ and warehouse-cbs/; the MovingAI "
-           "maps and scenarios can be downloaded from https://movingai.com/benchmarks/mapf/index.html)";
+           ": set HOCBS_BENCHMARKS to the folder holding movingai/ and warehouse-cbs/; the "
+           "MovingAI "
+           "maps and scenarios can be downloaded from "
+           "https://movingai.com/benchmarks/mapf/index.html)";
 }
 
 void write_atomically(const Instance& inst, const fs::path& map, const fs::path& scen) {
@@ -133,7 +136,8 @@ void write_atomically(const Instance& inst, const fs::path& map, const fs::path&
 bool natural_less(const std::string& a, const std::string& b) {
     std::size_t i = 0, j = 0;
     while (i < a.size() && j < b.size()) {
-        if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+        if (std::isdigit(static_cast<unsigned char>(a[i])) &&
+            std::isdigit(static_cast<unsigned char>(b[j]))) {
             std::size_t ie = i, je = j;
             while (ie < a.size() && std::isdigit(static_cast<unsigned char>(a[ie]))) ++ie;
             while (je < b.size() && std::isdigit(static_cast<unsigned char>(b[je]))) ++je;
@@ -163,30 +167,35 @@ Suite parse_suite(const std::string& text, const std::string& file) {
         j = json::parse(text);
     } catch (const json::parse_error& e) {
         int line = 1;
-        for (std::size_t i = 0; i < std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size()); ++i)
+        for (std::size_t i = 0; i < std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+             ++i)
             if (text[i] == '\n') ++line;
         std::string msg = e.what();
         const auto close = msg.find("] ");
         if (close != std::string::npos) msg = msg.substr(close + 2);
         throw InputError(file, line, "invalid JSON: " + msg);
     }
-    if (!j.is_object()) fail(file, "suite", std::string("expected a JSON object, got ") + type_name(j));
+    if (!j.is_object())
+        fail(file, "suite", std::string("expected a JSON object, got ") + type_name(j));
     check_fields(file, "suite", j,
-                 {"name", "description", "notes", "variants", "time_limit_s", "memory_limit_mb", "seed",
-                  "instances"});
+                 {"name", "description", "notes", "variants", "time_limit_s", "memory_limit_mb",
+                  "seed", "instances"});
     Suite s;
     s.file = file;
     if (!j.contains("name")) fail(file, "suite", "missing field \"name\"");
     s.name = get_string(file, "name", j["name"]);
     if (s.name.empty() || s.name.find_first_of("/\\|,\" ") != std::string::npos)
         fail(file, "name", "must be non-empty without '/', '|', ',', quotes or spaces");
-    if (j.contains("description")) s.description = get_string(file, "description", j["description"]);
+    if (j.contains("description"))
+        s.description = get_string(file, "description", j["description"]);
     if (!j.contains("variants")) fail(file, "suite", "missing field \"variants\"");
     s.variants = get_strings(file, "variants", j["variants"]);
-    if (j.contains("time_limit_s")) s.time_limit_s = get_positive_number(file, "time_limit_s", j["time_limit_s"]);
+    if (j.contains("time_limit_s"))
+        s.time_limit_s = get_positive_number(file, "time_limit_s", j["time_limit_s"]);
     if (j.contains("memory_limit_mb"))
         s.memory_limit_mb = get_int(file, "memory_limit_mb", j["memory_limit_mb"], 1);
-    if (j.contains("seed")) s.seed = static_cast<std::uint64_t>(get_int(file, "seed", j["seed"], 0));
+    if (j.contains("seed"))
+        s.seed = static_cast<std::uint64_t>(get_int(file, "seed", j["seed"], 0));
     if (!j.contains("instances") || !j["instances"].is_array() || j["instances"].empty())
         fail(file, "instances", "expected a non-empty list of instance entries");
     const json& list = j["instances"];
@@ -206,7 +215,8 @@ Suite parse_suite(const std::string& text, const std::string& file) {
                 if (!e["params"].is_object()) fail(file, w + ".params", "expected an object");
                 entry.params = e["params"];
                 if (entry.params.contains("agents"))
-                    fail(file, w + ".params.agents", "set the agent counts in \"agents\", not in params");
+                    fail(file, w + ".params.agents",
+                         "set the agent counts in \"agents\", not in params");
             }
             if (!e.contains("seeds")) fail(file, w, "missing field \"seeds\"");
             for (long long seed : get_int_list(file, w + ".seeds", e["seeds"], 0))
@@ -228,20 +238,23 @@ Suite parse_suite(const std::string& text, const std::string& file) {
             if (e.contains("base")) {
                 entry.base = get_string(file, w + ".base", e["base"]);
                 if (entry.base != "benchmarks" && entry.base != "suite")
-                    fail(file, w + ".base", "expected \"benchmarks\" or \"suite\", got \"" + entry.base + "\"");
+                    fail(file, w + ".base",
+                         "expected \"benchmarks\" or \"suite\", got \"" + entry.base + "\"");
             }
             if (e.contains("indices")) {
                 for (long long i : get_int_list(file, w + ".indices", e["indices"], 0))
                     entry.indices.push_back(static_cast<int>(i));
             }
-            const bool uses_i = std::any_of(entry.scen.begin(), entry.scen.end(), [](const std::string& p) {
-                return p.find("{i}") != std::string::npos;
-            });
+            const bool uses_i = std::any_of(
+                entry.scen.begin(), entry.scen.end(),
+                [](const std::string& p) { return p.find("{i}") != std::string::npos; });
             if (uses_i != !entry.indices.empty())
-                fail(file, w, uses_i ? "\"scen\" uses {i} but there are no \"indices\""
-                                     : "\"indices\" given but \"scen\" has no {i}");
+                fail(file, w,
+                     uses_i ? "\"scen\" uses {i} but there are no \"indices\""
+                            : "\"indices\" given but \"scen\" has no {i}");
             if (e.contains("max_files"))
-                entry.max_files = static_cast<int>(get_int(file, w + ".max_files", e["max_files"], 1));
+                entry.max_files =
+                    static_cast<int>(get_int(file, w + ".max_files", e["max_files"], 1));
         }
         s.entries.push_back(std::move(entry));
     }
@@ -256,7 +269,8 @@ fs::path find_repo_root(const fs::path& path) {
     if (ec) return {};
     if (!fs::is_directory(p, ec)) p = p.parent_path();
     for (; !p.empty(); p = p.parent_path()) {
-        if (fs::exists(p / ".git", ec) || fs::is_directory(p / "instances" / "suites", ec)) return p;
+        if (fs::exists(p / ".git", ec) || fs::is_directory(p / "instances" / "suites", ec))
+            return p;
         if (p == p.root_path()) break;
     }
     return {};
@@ -276,7 +290,8 @@ Instance generate_instance(const std::string& kind, const json& params, std::uin
             if (!known.count(key)) {
                 std::string list;
                 for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-                throw std::invalid_argument(kind + ": unknown parameter '" + key + "' (known: " + list + ")");
+                throw std::invalid_argument(kind + ": unknown parameter '" + key +
+                                            "' (known: " + list + ")");
             }
         }
     };
@@ -284,7 +299,8 @@ Instance generate_instance(const std::string& kind, const json& params, std::uin
         if (!params.contains(key)) return;
         const json& v = params[key];
         if (!v.is_number_integer())
-            throw std::invalid_argument(kind + ": " + key + ": expected an integer, got " + v.dump());
+            throw std::invalid_argument(kind + ": " + key + ": expected an integer, got " +
+                                        v.dump());
         field = v.get<int>();
     };
     if (kind == "random") {
@@ -295,7 +311,8 @@ Instance generate_instance(const std::string& kind, const json& params, std::uin
         int_param(p.agents, "agents");
         if (params.contains("obstacles")) {
             if (!params["obstacles"].is_number())
-                throw std::invalid_argument("random: obstacles: expected a number, got " + params["obstacles"].dump());
+                throw std::invalid_argument("random: obstacles: expected a number, got " +
+                                            params["obstacles"].dump());
             p.obstacles = params["obstacles"].get<double>();
         }
         if (name) *name = gen::instance_name(p, seed);
@@ -361,19 +378,22 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
         if (!config) {
             if (opts.skip_unavailable_variants) {
                 if (warnings)
-                    warnings->push_back("variant '" + v + "' is not available in this build (" + why + "): skipped");
+                    warnings->push_back("variant '" + v + "' is not available in this build (" +
+                                        why + "): skipped");
                 continue;
             }
             fail(file, "variants",
-                 "variant '" + v + "' is not available in this build: " + why + " (the table: " + known_list() +
-                     "; pass --skip-unavailable to run the others)");
+                 "variant '" + v + "' is not available in this build: " + why + " (the table: " +
+                     known_list() + "; pass --skip-unavailable to run the others)");
         }
         variants.push_back(config->name());
     }
-    if (variants.empty()) fail(file, "variants", "no variant of this suite is available in this build");
+    if (variants.empty())
+        fail(file, "variants", "no variant of this suite is available in this build");
 
     const fs::path suite_dir = fs::path(file).parent_path();
-    const double time_limit = opts.time_limit_override > 0 ? opts.time_limit_override : suite.time_limit_s;
+    const double time_limit =
+        opts.time_limit_override > 0 ? opts.time_limit_override : suite.time_limit_s;
     std::vector<Job> jobs;
     std::size_t instances = 0;
     auto add_jobs = [&](const std::string& map_name, const std::string& scen_shown,
@@ -383,8 +403,10 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
         // alternating, so that neither always runs on a warmer or busier machine).
         std::vector<std::string> order = variants;
         if (!opts.cbsh2rtc.empty()) {
-            if (instances % 2 == 0) order.push_back(cbsh2rtc_solver_name());
-            else order.insert(order.begin(), cbsh2rtc_solver_name());
+            if (instances % 2 == 0)
+                order.push_back(cbsh2rtc_solver_name());
+            else
+                order.insert(order.begin(), cbsh2rtc_solver_name());
         }
         ++instances;
         for (const std::string& v : order) {
@@ -400,7 +422,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
             job.time_limit_s = time_limit;
             job.memory_limit_mb = suite.memory_limit_mb;
             job.seed = suite.seed;
-            if (v == cbsh2rtc_solver_name() && !opts.cbsh2rtc.empty()) job.external_bin = opts.cbsh2rtc;
+            if (v == cbsh2rtc_solver_name() && !opts.cbsh2rtc.empty())
+                job.external_bin = opts.cbsh2rtc;
             jobs.push_back(std::move(job));
         }
     };
@@ -410,7 +433,9 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
             const fs::path dir = opts.work_dir / suite.name;
             std::error_code ec;
             fs::create_directories(dir, ec);
-            if (ec) fail(file, e.where, "cannot create the work folder " + dir.string() + ": " + ec.message());
+            if (ec)
+                fail(file, e.where,
+                     "cannot create the work folder " + dir.string() + ": " + ec.message());
             const int kmax = *std::max_element(e.agents.begin(), e.agents.end());
             std::vector<std::uint64_t> seeds = e.seeds;
             if (opts.max_instances > 0 && static_cast<int>(seeds.size()) > opts.max_instances)
@@ -423,13 +448,15 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                 try {
                     inst = generate_instance(e.generate, p, seed, &name);
                 } catch (const std::invalid_argument& ex) {
-                    fail(file, e.where, std::string(ex.what()) + " (seed " + std::to_string(seed) + ")");
+                    fail(file, e.where,
+                         std::string(ex.what()) + " (seed " + std::to_string(seed) + ")");
                 }
                 const fs::path map_path = dir / (name + ".map");
                 const fs::path scen_path = dir / (name + ".scen");
                 write_atomically(inst, map_path, scen_path);
                 for (int k : e.agents)
-                    add_jobs(e.generate, suite.name + "/" + name + ".scen", name, map_path, scen_path, k);
+                    add_jobs(e.generate, suite.name + "/" + name + ".scen", name, map_path,
+                             scen_path, k);
             }
             continue;
         }
@@ -438,7 +465,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
         if (e.base != "suite" && !fs::is_directory(root))
             fail(file, e.where, "the benchmark folder does not exist" + hint);
         const fs::path map_path = root / e.map;
-        if (!fs::is_regular_file(map_path)) fail(file, e.where + ".map", "no such file " + map_path.string() + hint);
+        if (!fs::is_regular_file(map_path))
+            fail(file, e.where + ".map", "no such file " + map_path.string() + hint);
         const std::string map_name = map_path.stem().string();
         for (int k : e.agents) {
             std::vector<std::string> patterns;
@@ -447,7 +475,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                 if (e.indices.empty()) {
                     patterns.push_back(with_k);
                 } else {
-                    for (int i : e.indices) patterns.push_back(audit::replace_all(with_k, "{i}", std::to_string(i)));
+                    for (int i : e.indices)
+                        patterns.push_back(audit::replace_all(with_k, "{i}", std::to_string(i)));
                 }
             }
             std::vector<std::string> files;  // relative to root
@@ -456,7 +485,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                 std::vector<std::string> matched;
                 if (!has_glob(rel.filename().string())) {
                     if (!fs::is_regular_file(root / rel))
-                        fail(file, e.where + ".scen", "no such file " + (root / rel).string() + hint);
+                        fail(file, e.where + ".scen",
+                             "no such file " + (root / rel).string() + hint);
                     matched.push_back(rel.string());
                 } else {
                     const fs::path dir = root / rel.parent_path();
@@ -470,7 +500,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                     }
                     std::sort(matched.begin(), matched.end(), natural_less);
                     if (matched.empty())
-                        fail(file, e.where + ".scen", "no file matches " + (root / rel).string() + hint);
+                        fail(file, e.where + ".scen",
+                             "no file matches " + (root / rel).string() + hint);
                 }
                 if (e.max_files > 0 && static_cast<int>(matched.size()) > e.max_files)
                     matched.resize(static_cast<std::size_t>(e.max_files));
@@ -482,8 +513,9 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                 const fs::path scen_path = root / rel;
                 const int rows = count_scen_rows(scen_path.string());
                 if (rows < k)
-                    fail(file, e.where, scen_path.string() + " has " + std::to_string(rows) +
-                                            " agents, fewer than k = " + std::to_string(k));
+                    fail(file, e.where,
+                         scen_path.string() + " has " + std::to_string(rows) +
+                             " agents, fewer than k = " + std::to_string(k));
                 add_jobs(map_name, rel, fs::path(rel).stem().string(), map_path, scen_path, k);
             }
         }

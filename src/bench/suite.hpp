@@ -18,7 +18,7 @@ namespace hocbs::bench {
 
 // One entry of "instances": MovingAI files or a generator.
 struct SuiteEntry {
-    std::string where;        // "instances[3]", for messages
+    std::string where;  // "instances[3]", for messages
     // Files: map and scenario patterns, relative to `base` ("benchmarks": the benchmark
     // root; "suite": the suite file's folder; or absolute paths).
     std::string base = "benchmarks";
@@ -31,17 +31,17 @@ struct SuiteEntry {
     std::string generate;
     nlohmann::json params = nlohmann::json::object();
     std::vector<std::uint64_t> seeds;
-    std::vector<int> agents;        // the k values
+    std::vector<int> agents;  // the k values
 };
 
 struct Suite {
-    std::string file;               // where it was read from
+    std::string file;  // where it was read from
     std::string name;
     std::string description;
     std::vector<std::string> variants;  // as written ("all": every variant_names() entry)
     double time_limit_s = 60;
     long long memory_limit_mb = 8192;
-    std::uint64_t seed = 0;         // Limits::seed
+    std::uint64_t seed = 0;  // Limits::seed
     std::vector<SuiteEntry> entries;
 };
 
@@ -54,10 +54,10 @@ Suite read_suite(const std::string& path);
 // One solver run.
 struct Job {
     std::string suite;
-    std::string map_name;   // map file stem ("lak503d"), the report's grouping
-    std::string scen;       // scenario path as shown in results (relative to its root)
-    std::string instance;   // scenario file stem, or the generated instance's name
-    std::string map_path;   // files to read
+    std::string map_name;  // map file stem ("lak503d"), the report's grouping
+    std::string scen;      // scenario path as shown in results (relative to its root)
+    std::string instance;  // scenario file stem, or the generated instance's name
+    std::string map_path;  // files to read
     std::string scen_path;
     int k = 0;
     std::string solver;
@@ -76,10 +76,10 @@ struct Job {
 };
 
 struct ExpandOptions {
-    std::filesystem::path benchmarks_root;  // where "benchmarks" paths are resolved
-    std::filesystem::path work_dir;         // where generated instances are written
-    bool skip_unavailable_variants = false; // else an unavailable variant is an error
-    double time_limit_override = 0;         // > 0: replaces the suite's time limit
+    std::filesystem::path benchmarks_root;       // where "benchmarks" paths are resolved
+    std::filesystem::path work_dir;              // where generated instances are written
+    bool skip_unavailable_variants = false;      // else an unavailable variant is an error
+    double time_limit_override = 0;              // > 0: replaces the suite's time limit
     std::vector<std::string> variants_override;  // non-empty: replaces the suite's variants
     int max_instances = 0;  // > 0: at most this many files per pattern and k, and seeds per entry
     // A CBSH2-RTC binary: every instance also gets a CBSH2-RTC run, before the hocbs

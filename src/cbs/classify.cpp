@@ -40,7 +40,8 @@ void classify_conflicts(SearchContext& ctx, CTNode& node) {
                 classify_conflict(ctx, node, fresh);
                 ctx.stats() = saved;
                 if (!(fresh == c) || fresh.cls != c.cls || fresh.kind != c.kind ||
-                    fresh.head_on_for_a1 != c.head_on_for_a1 || fresh.head_on_for_a2 != c.head_on_for_a2)
+                    fresh.head_on_for_a1 != c.head_on_for_a1 ||
+                    fresh.head_on_for_a2 != c.head_on_for_a2)
                     ++ctx.stats().kept_class_mismatches;
             }
         }

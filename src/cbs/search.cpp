@@ -13,9 +13,9 @@
 
 #include "cbs/classify.hpp"
 #include "cbs/split_rules.hpp"
+#include "core/feasibility.hpp"
 #include "ct/proof_log.hpp"
 #include "ct/search_context.hpp"
-#include "core/feasibility.hpp"
 #include "heuristics/heuristic.hpp"
 
 namespace hocbs {
@@ -30,7 +30,8 @@ std::size_t tie_count(const CTNode& node, bool count_pairs) {
     thread_local std::vector<std::uint64_t> pairs;
     pairs.clear();
     for (const Conflict& c : node.conflicts)
-        pairs.push_back((static_cast<std::uint64_t>(std::min(c.a1, c.a2)) << 32) | static_cast<std::uint32_t>(std::max(c.a1, c.a2)));
+        pairs.push_back((static_cast<std::uint64_t>(std::min(c.a1, c.a2)) << 32) |
+                        static_cast<std::uint32_t>(std::max(c.a1, c.a2)));
     std::sort(pairs.begin(), pairs.end());
     return static_cast<std::size_t>(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
 }
@@ -44,8 +45,9 @@ std::size_t tie_count(const CTNode& node, bool count_pairs) {
 // and the node's version when pushed: a node pushed again (its h computed, or a
 // bypass) or popped makes its older entries stale.
 class OpenList {
-public:
-    OpenList(bool interleave, bool count_pairs) : interleave_(interleave), count_pairs_(count_pairs) {}
+  public:
+    OpenList(bool interleave, bool count_pairs)
+        : interleave_(interleave), count_pairs_(count_pairs) {}
 
     // A node is new to the newest-first order only if that order's own expansion made
     // it: that order then goes depth-first along its own line, undisturbed by the
@@ -54,7 +56,8 @@ public:
         if (node->id >= static_cast<int>(stamp_.size())) stamp_.resize(node->id + 1, -1);
         long long& stamp = stamp_[node->id];
         if (stamp < 0) stamp = turn_ ? ++stamps_ : 0;
-        const Entry e{node->f, tie_count(*node, count_pairs_), node->h, node->id, stamp, ++node->open_version, node};
+        const Entry e{node->f, tie_count(*node, count_pairs_), node->h, node->id,
+                      stamp,   ++node->open_version,           node};
         oldest_first_.push(e);
         if (interleave_) newest_first_.push(e);
     }
@@ -67,7 +70,7 @@ public:
         return nullptr;
     }
 
-private:
+  private:
     struct Entry {
         long long f;
         std::size_t conflicts;
@@ -103,7 +106,8 @@ private:
 
     bool interleave_;
     bool count_pairs_;
-    bool turn_ = true;  // the heap of the last pop (true: newest first); the first pop takes the other
+    bool turn_ =
+        true;  // the heap of the last pop (true: newest first); the first pop takes the other
     std::vector<long long> stamp_;  // per node id, -1 until pushed
     long long stamps_ = 0;
     std::priority_queue<Entry, std::vector<Entry>, OldestFirst> oldest_first_;
@@ -118,13 +122,15 @@ std::uint64_t mix(std::uint64_t x) {
 }
 
 class HighLevel {
-public:
+  public:
     // `publish`: raise the budget's lower bound as the search proves more (only the
     // solve that owns the budget does; a sub-search's bound is about two agents).
     HighLevel(const Instance& instance, const DistanceTable& distances, const SolverConfig& config,
               const Limits& limits, Result& result, bool publish)
-        : ctx_(instance, distances, config, limits, result.stats), heuristic_(&solve_constrained),
-          result_(result), publish_(publish) {}
+        : ctx_(instance, distances, config, limits, result.stats),
+          heuristic_(&solve_constrained),
+          result_(result),
+          publish_(publish) {}
 
     // Runs the search; a limit reached inside (the budget) ends it with timeout or
     // memory_limit, unless the search is a sub-search (Limits::within_search), which
@@ -132,7 +138,7 @@ public:
     void run(const std::vector<Constraint>& root_constraints);
     long long pair_solves() const { return heuristic_.pair_solves(); }
 
-private:
+  private:
     void search(const std::vector<Constraint>& root_constraints);
     CTNode* make_root(const std::vector<Constraint>& root_constraints);
     // A child of `parent` with `constraints` added, or null when some agent has no
@@ -265,7 +271,8 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
     // symmetry reasoning recognised goes ahead of the head-on classes too.
     const bool reasoning_first = ctx_.config().reasoning_first;
     auto rank = [reasoning_first](const Conflict& c) {
-        if (reasoning_first && c.kind != ConflictKind::kStandard && c.cls == ConflictClass::kCardinal)
+        if (reasoning_first && c.kind != ConflictKind::kStandard &&
+            c.cls == ConflictClass::kCardinal)
             return kNumConflictClasses;
         return static_cast<int>(c.cls);
     };
@@ -291,9 +298,9 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
 }
 
 // Bypass: a child as cheap as `node` with a smaller tie count (fewer pairs of agents
-// in conflict). Its paths satisfy the child's constraints, a superset of the node's, at the node's cost, so they are an
-// optimal plan for the node too; the node takes them (its MDDs stay valid: every
-// agent's constraints and cost are unchanged, and so is its h, a bound on the node's
+// in conflict). Its paths satisfy the child's constraints, a superset of the node's, at the node's
+// cost, so they are an optimal plan for the node too; the node takes them (its MDDs stay valid:
+// every agent's constraints and cost are unchanged, and so is its h, a bound on the node's
 // constraints) and is split again; the children are dropped.
 bool HighLevel::adopt_bypass(CTNode& node, const CTNode& child) {
     const bool pairs = ctx_.config().count_conflict_pairs;
@@ -305,8 +312,10 @@ bool HighLevel::adopt_bypass(CTNode& node, const CTNode& child) {
     // again under the node's constraints.
     std::vector<char> touched(ctx_.num_agents(), 0);
     for (const Constraint& c : child.constraints) {
-        if (c.kind == ConstraintKind::kLengthMax) std::fill(touched.begin(), touched.end(), 1);
-        else touched[c.agent] = 1;
+        if (c.kind == ConstraintKind::kLengthMax)
+            std::fill(touched.begin(), touched.end(), 1);
+        else
+            touched[c.agent] = 1;
     }
     for (Conflict& c : node.conflicts)
         if (touched[c.a1] || touched[c.a2]) forget_class(c);
@@ -322,7 +331,8 @@ void HighLevel::run(const std::vector<Constraint>& root_constraints) {
         if (ctx_.limits().within_search) throw;
         finish(e.kind() == LimitKind::kTime ? SolveStatus::kTimeout : SolveStatus::kMemoryLimit);
     }
-    if (ctx_.limits().proof && !nodes_.empty() && result_.status != SolveStatus::kMemoryLimit) log_tree();
+    if (ctx_.limits().proof && !nodes_.empty() && result_.status != SolveStatus::kMemoryLimit)
+        log_tree();
 }
 
 void HighLevel::search(const std::vector<Constraint>& root_constraints) {
@@ -378,7 +388,8 @@ void HighLevel::search(const std::vector<Constraint>& root_constraints) {
             bool bypassed = false;
             for (const std::vector<Constraint>& constraints : split.children) {
                 int pruned = -1;
-                if (CTNode* child = make_child(*node, constraints, split.rule, logging ? &pruned : nullptr)) {
+                if (CTNode* child =
+                        make_child(*node, constraints, split.rule, logging ? &pruned : nullptr)) {
                     children.push_back(child);
                     if (logging) proof_children.push_back(child->id);
                     if (ctx_.config().bypass && adopt_bypass(*node, *child)) {
@@ -429,7 +440,8 @@ void HighLevel::log_tree() {
     std::vector<int> agents = ctx_.limits().proof_agents;
     if (agents.empty())
         for (int a = 0; a < ctx_.num_agents(); ++a) agents.push_back(a);
-    const long long claim = result_.status == SolveStatus::kOptimal ? result_.soc : result_.lower_bound;
+    const long long claim =
+        result_.status == SolveStatus::kOptimal ? result_.soc : result_.lower_bound;
     log.begin_tree(tree, agents, claim);
     // Parents first: the root, then each split's children in order (breadth first),
     // each node written as it comes (views of the nodes' own data, no copy).
@@ -465,9 +477,11 @@ void HighLevel::log_tree() {
                     const int id = log.new_node_id();
                     children.push_back(id);
                     if (child >= 0) {
-                        queue.push_back({nodes_[static_cast<std::size_t>(child)].get(), nullptr, n.id, id});
+                        queue.push_back(
+                            {nodes_[static_cast<std::size_t>(child)].get(), nullptr, n.id, id});
                     } else {
-                        queue.push_back({nullptr, &pruned_[static_cast<std::size_t>(-1 - child)], n.id, id});
+                        queue.push_back(
+                            {nullptr, &pruned_[static_cast<std::size_t>(-1 - child)], n.id, id});
                     }
                 }
                 n.children = &children;
@@ -480,15 +494,17 @@ void HighLevel::log_tree() {
 
 }  // namespace
 
-Result solve_constrained(const Instance& instance, const SolverConfig& config,
-                         const Limits& limits, const std::vector<Constraint>& root_constraints,
+Result solve_constrained(const Instance& instance, const SolverConfig& config, const Limits& limits,
+                         const std::vector<Constraint>& root_constraints,
                          const DistanceTable* given_distances) {
     const auto started = Budget::Clock::now();
     Result result;
     result.solver = config.name();
     std::optional<Budget> own_budget;
-    Budget& budget = limits.budget ? *limits.budget : own_budget.emplace(limits.time_s, limits.memory_mb);
-    if (limits.inject_allocation_failure > 0) budget.inject_allocation_failure(limits.inject_allocation_failure);
+    Budget& budget =
+        limits.budget ? *limits.budget : own_budget.emplace(limits.time_s, limits.memory_mb);
+    if (limits.inject_allocation_failure > 0)
+        budget.inject_allocation_failure(limits.inject_allocation_failure);
     Limits shared = limits;
     shared.budget = &budget;
     const bool owner = !limits.within_search;
@@ -513,8 +529,10 @@ Result solve_constrained(const Instance& instance, const SolverConfig& config,
         const DistanceTable& distances = given_distances ? *given_distances : *computed;
         if (const int a = distances.first_unreachable_agent(); a >= 0) {
             result.status = SolveStatus::kInfeasible;
-            result.reason = "the goal of agent " + std::to_string(a) + " is unreachable from its start";
-            result.runtime_s = std::chrono::duration<double>(Budget::Clock::now() - started).count();
+            result.reason =
+                "the goal of agent " + std::to_string(a) + " is unreachable from its start";
+            result.runtime_s =
+                std::chrono::duration<double>(Budget::Clock::now() - started).count();
             return result;
         }
         result.lower_bound = std::max(result.lower_bound, distances.sum_of_distances());
@@ -526,11 +544,13 @@ Result solve_constrained(const Instance& instance, const SolverConfig& config,
             if (const FeasibilityVerdict v = decide_feasibility(instance); !v.feasible) {
                 result.status = SolveStatus::kInfeasible;
                 result.reason = v.reason;
-                result.runtime_s = std::chrono::duration<double>(Budget::Clock::now() - started).count();
+                result.runtime_s =
+                    std::chrono::duration<double>(Budget::Clock::now() - started).count();
                 return result;
             }
         }
-        auto search = std::make_unique<HighLevel>(instance, distances, config, shared, result, owner);
+        auto search =
+            std::make_unique<HighLevel>(instance, distances, config, shared, result, owner);
         search->run(root_constraints);
         result.stats.wdg_pair_solves = search->pair_solves();
         if (limits.leave_memory_to_exit) {
@@ -540,7 +560,8 @@ Result solve_constrained(const Instance& instance, const SolverConfig& config,
         }
     } catch (const LimitReached& e) {
         if (!owner) throw;
-        result.status = e.kind() == LimitKind::kTime ? SolveStatus::kTimeout : SolveStatus::kMemoryLimit;
+        result.status =
+            e.kind() == LimitKind::kTime ? SolveStatus::kTimeout : SolveStatus::kMemoryLimit;
         result.lower_bound = std::max(result.lower_bound, budget.lower_bound());
     } catch (const std::bad_alloc&) {
         if (!owner) throw;

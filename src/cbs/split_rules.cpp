@@ -11,37 +11,54 @@ namespace hocbs {
 
 const SplitRule& dropped_constraint_rule() {
     using K = ConstraintKind;
-    static const SplitRule rule{"unsafe_dropped_constraint", RuleConflict::kVertex,
-                                "a deliberately broken CBS split (tests only)", {}, false,
-                                {{{K::kVertex, AgentSymbol::kAi, CellSymbol::kV, CellSymbol::kV, 0}}, {}}};
+    static const SplitRule rule{
+        "unsafe_dropped_constraint",
+        RuleConflict::kVertex,
+        "a deliberately broken CBS split (tests only)",
+        {},
+        false,
+        {{{K::kVertex, AgentSymbol::kAi, CellSymbol::kV, CellSymbol::kV, 0}}, {}}};
     return rule;
 }
 
 const std::vector<const SplitRule*>& all_split_rules() {
     static const std::vector<const SplitRule*> rules = {
-        &cbs_vertex_rule(),           &cbs_edge_rule(),
-        &semi_head_on_edge_rule(),    &head_on_edge_rule(),
-        &semi_head_on_vertex_rule(),  &head_on_vertex_rule(),
-        &target_rule(),               &corridor_rule(),
-        &pseudo_corridor_rule(),      &target_corridor_rule(),
-        &rectangle_rule(),            &rectangle_guarded_rule(),
-        &head_on_vertex_as_printed_rule(), &head_on_vertex_without_additional_rule(),
-        &semi_head_on_vertex_without_additional_rule(), &rectangle_unguarded_rule(),
+        &cbs_vertex_rule(),
+        &cbs_edge_rule(),
+        &semi_head_on_edge_rule(),
+        &head_on_edge_rule(),
+        &semi_head_on_vertex_rule(),
+        &head_on_vertex_rule(),
+        &target_rule(),
+        &corridor_rule(),
+        &pseudo_corridor_rule(),
+        &target_corridor_rule(),
+        &rectangle_rule(),
+        &rectangle_guarded_rule(),
+        &head_on_vertex_as_printed_rule(),
+        &head_on_vertex_without_additional_rule(),
+        &semi_head_on_vertex_without_additional_rule(),
+        &rectangle_unguarded_rule(),
         &dropped_constraint_rule()};
     return rules;
 }
 
 Split make_split(SearchContext& ctx, CTNode& node, const Conflict& conflict) {
     switch (conflict.kind) {
-        case ConflictKind::kTarget: return split_target(ctx, conflict);
-        case ConflictKind::kRectangle: return split_rectangle(ctx, node, conflict);
-        case ConflictKind::kCorridor: return split_corridor(ctx, node, conflict);
-        default: break;
+        case ConflictKind::kTarget:
+            return split_target(ctx, conflict);
+        case ConflictKind::kRectangle:
+            return split_rectangle(ctx, node, conflict);
+        case ConflictKind::kCorridor:
+            return split_corridor(ctx, node, conflict);
+        default:
+            break;
     }
     if (ctx.config().head_on) {
         if (std::optional<Split> split = head_on_split(ctx, node, conflict)) return *split;
     }
-    if (ctx.config().unsafe == UnsafeSplit::kDroppedConstraint && conflict.type == ConflictType::kVertex) {
+    if (ctx.config().unsafe == UnsafeSplit::kDroppedConstraint &&
+        conflict.type == ConflictType::kVertex) {
         const SplitRule& rule = dropped_constraint_rule();
         const SplitBinding b = bind(conflict, node.path(conflict.a1), node.path(conflict.a2));
         return {&rule, instantiate(rule, b), witness_of(rule, b)};

@@ -9,11 +9,12 @@
 namespace hocbs::cli {
 
 Action add_audit(CLI::App& app) {
-    CLI::App* audit = app.add_subcommand("audit", "Audit split rules, solvers and optimality claims");
+    CLI::App* audit =
+        app.add_subcommand("audit", "Audit split rules, solvers and optimality claims");
     audit->require_subcommand(1);
     const std::vector<std::pair<CLI::App*, Action>> subcommands = {
-        add_audit_lemmas(audit), add_audit_solver(audit), add_audit_crosscheck(audit), add_audit_claim(audit),
-        add_audit_generator(audit)};
+        add_audit_lemmas(audit), add_audit_solver(audit), add_audit_crosscheck(audit),
+        add_audit_claim(audit), add_audit_generator(audit)};
     return [subcommands]() -> int {
         for (const auto& [sub, run] : subcommands)
             if (sub->parsed()) return run();

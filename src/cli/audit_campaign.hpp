@@ -41,8 +41,9 @@ void add_campaign_options(CLI::App* sub, CampaignOptions& opt, const std::string
 
 // Runs a campaign, prints the summary and saves the counterexamples (named after
 // `stem`); the exit code.
-int run_campaign(const std::vector<std::pair<std::string, audit::Solver>>& solvers, audit::AuditOptions options,
-                 const CampaignOptions& opt, const std::string& stem,
-                 const std::function<std::string(const audit::Counterexample&)>& replay, bool timeouts_fail);
+int run_campaign(const std::vector<std::pair<std::string, audit::Solver>>& solvers,
+                 audit::AuditOptions options, const CampaignOptions& opt, const std::string& stem,
+                 const std::function<std::string(const audit::Counterexample&)>& replay,
+                 bool timeouts_fail);
 
 }  // namespace hocbs::cli

@@ -31,7 +31,8 @@ nlohmann::json counterexample_json(const LemmaCounterexample& c, const Grid& gri
         return out;
     };
     auto cell = [&](Cell x) {
-        return x == kNoCell ? nlohmann::json(nullptr) : nlohmann::json({grid.point(x).x, grid.point(x).y});
+        return x == kNoCell ? nlohmann::json(nullptr)
+                            : nlohmann::json({grid.point(x).x, grid.point(x).y});
     };
     return {{"graph", c.graph},
             {"problem", c.problem},
@@ -47,7 +48,8 @@ nlohmann::json counterexample_json(const LemmaCounterexample& c, const Grid& gri
 int run_lemmas(const LemmaOptions& opt) {
     std::vector<RuleSpec> specs;
     if (opt.spec.empty()) {
-        for (const SplitRule* r : solver_split_rules()) specs.push_back({*r, r->safe ? "holds" : "fails"});
+        for (const SplitRule* r : solver_split_rules())
+            specs.push_back({*r, r->safe ? "holds" : "fails"});
     } else {
         specs = read_rule_specs(opt.spec);
     }
@@ -71,17 +73,21 @@ int run_lemmas(const LemmaOptions& opt) {
                                 {"expected", spec.expect},
                                 {"pairs_checked", v.pairs_checked},
                                 {"horizon", opt.horizon}};
-            if (v.counterexample) j["counterexample"] = counterexample_json(*v.counterexample, *grid);
+            if (v.counterexample)
+                j["counterexample"] = counterexample_json(*v.counterexample, *grid);
             report.push_back(j);
             continue;
         }
-        std::cout << spec.rule.name << " (" << (spec.rule.conflict == RuleConflict::kVertex ? "vertex" : "edge")
-                  << " conflict, " << spec.rule.children.size() << " children): "
-                  << (v.holds ? "HOLDS" : "FAILS");
+        std::cout << spec.rule.name << " ("
+                  << (spec.rule.conflict == RuleConflict::kVertex ? "vertex" : "edge")
+                  << " conflict, " << spec.rule.children.size()
+                  << " children): " << (v.holds ? "HOLDS" : "FAILS");
         if (!spec.expect.empty())
-            std::cout << (((spec.expect == "holds") == v.holds) ? "  (as expected)" : "  (UNEXPECTED: expected " + spec.expect + ")");
-        std::cout << "  [" << v.pairs_checked << " path pairs, " << graphs.size() << " graphs, horizon "
-                  << opt.horizon << "]\n";
+            std::cout << (((spec.expect == "holds") == v.holds)
+                              ? "  (as expected)"
+                              : "  (UNEXPECTED: expected " + spec.expect + ")");
+        std::cout << "  [" << v.pairs_checked << " path pairs, " << graphs.size()
+                  << " graphs, horizon " << opt.horizon << "]\n";
         if (v.counterexample) std::cout << v.counterexample->describe(*grid);
     }
     if (opt.json) std::cout << report.dump(2) << '\n';
@@ -92,9 +98,14 @@ int run_lemmas(const LemmaOptions& opt) {
 
 std::pair<CLI::App*, Action> add_audit_lemmas(CLI::App* audit) {
     auto lemmas = std::make_shared<LemmaOptions>();
-    CLI::App* l = audit->add_subcommand("lemmas", "Check split rules (no solution lost, conflict excluded) exhaustively on small grids");
-    l->add_option("--spec", lemmas->spec, "Rule file (JSON, e.g. instances/lemmas/paper.json); default: the solver's own rules");
-    add_whole(l, "--horizon", lemmas->horizon, "Path length in steps", {2, 4, "steps"})->capture_default_str();
+    CLI::App* l = audit->add_subcommand(
+        "lemmas",
+        "Check split rules (no solution lost, conflict excluded) exhaustively on small grids");
+    l->add_option(
+        "--spec", lemmas->spec,
+        "Rule file (JSON, e.g. instances/lemmas/paper.json); default: the solver's own rules");
+    add_whole(l, "--horizon", lemmas->horizon, "Path length in steps", {2, 4, "steps"})
+        ->capture_default_str();
     l->add_flag("--json", lemmas->json, "Machine-readable report");
     return {l, [lemmas] { return run_lemmas(*lemmas); }};
 }

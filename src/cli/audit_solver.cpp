@@ -40,29 +40,39 @@ int run_solver_audit(const SolverAuditOptions& given) {
     const audit::SolverPreset* preset = nullptr;
     if (!opt.preset.empty()) {
         preset = audit::find_preset(opt.preset);
-        if (!preset) return bad_input("--preset: unknown solver '" + opt.preset + "' (known: " + audit::preset_names() + ")");
+        if (!preset)
+            return bad_input("--preset: unknown solver '" + opt.preset +
+                             "' (known: " + audit::preset_names() + ")");
         if (opt.cmd.empty()) opt.cmd = preset->command_template;
         if (opt.format.empty()) opt.format = mapfv::to_string(preset->format);
         if (opt.expect.empty()) opt.expect = preset->expect;
     }
-    if (opt.cmd.empty()) return bad_input("audit solver: give the solver's command (--cmd) or a --preset with --bin");
+    if (opt.cmd.empty())
+        return bad_input(
+            "audit solver: give the solver's command (--cmd) or a --preset with --bin");
     if (opt.format.empty()) opt.format = "auto";
     if (opt.expect.empty()) opt.expect = "optimal";
     if (opt.cmd.find("{bin}") != std::string::npos) {
         if (opt.bin.empty())
-            return bad_input("--bin: the command template has {bin}: give the solver's program with --bin PATH");
+            return bad_input(
+                "--bin: the command template has {bin}: give the solver's program with --bin PATH");
         opt.cmd = audit::replace_all(opt.cmd, "{bin}", process::shell_quote(opt.bin));
     } else if (!opt.bin.empty()) {
         return bad_input("--bin: the command template has no {bin} placeholder to put it in");
     }
     const std::optional<audit::Expectation> expect = audit::parse_expectation(opt.expect);
-    if (!expect) return bad_input("--expect: expected optimal, feasible or bounded:W with W >= 1, got '" + opt.expect + "'");
+    if (!expect)
+        return bad_input("--expect: expected optimal, feasible or bounded:W with W >= 1, got '" +
+                         opt.expect + "'");
     options.expectation = *expect;
     const std::optional<mapfv::PlanFormat> format = mapfv::plan_format_from_string(opt.format);
-    if (!format) return bad_input("--format: expected auto, json, lacam, cbsh or tracker, got '" + opt.format + "'");
+    if (!format)
+        return bad_input("--format: expected auto, json, lacam, cbsh or tracker, got '" +
+                         opt.format + "'");
     // A fresh work directory for the runs' files, removed at the end.
     std::string pattern = (fs::temp_directory_path() / "hocbs-audit-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) return bad_input(pattern + ": cannot create a work directory");
+    if (::mkdtemp(pattern.data()) == nullptr)
+        return bad_input(pattern + ": cannot create a work directory");
     const fs::path work = pattern;
     struct Cleanup {
         fs::path dir;
@@ -84,14 +94,16 @@ int run_solver_audit(const SolverAuditOptions& given) {
         return bad_input(std::string("--cmd: ") + e.what());
     }
     if (!opt.json)
-        std::cout << "auditing `" << opt.cmd << "`: " << opt.count << " tiny instances (seed " << opt.seed
-                  << ", up to " << opt.max_agents << " agents, grids up to " << opt.max_size << "), expect "
-                  << audit::to_string(*expect) << ", timeout " << opt.timeout_s << " s per run\n";
+        std::cout << "auditing `" << opt.cmd << "`: " << opt.count << " tiny instances (seed "
+                  << opt.seed << ", up to " << opt.max_agents << " agents, grids up to "
+                  << opt.max_size << "), expect " << audit::to_string(*expect) << ", timeout "
+                  << opt.timeout_s << " s per run\n";
     auto replay = [&](const audit::Counterexample& c) {
-        return audit::expand_command(opt.cmd, "{prefix}.map", "{prefix}.scen", c.instance.num_agents(),
-                                     "{prefix}.out.txt", opt.timeout_s);
+        return audit::expand_command(opt.cmd, "{prefix}.map", "{prefix}.scen",
+                                     c.instance.num_agents(), "{prefix}.out.txt", opt.timeout_s);
     };
-    return run_campaign({{"`" + opt.cmd + "`", solver}}, options, opt, "counterexample", replay, true);
+    return run_campaign({{"`" + opt.cmd + "`", solver}}, options, opt, "counterexample", replay,
+                        true);
 }
 
 }  // namespace
@@ -99,22 +111,29 @@ int run_solver_audit(const SolverAuditOptions& given) {
 std::pair<CLI::App*, Action> add_audit_solver(CLI::App* audit) {
     auto so = std::make_shared<SolverAuditOptions>();
     CLI::App* sv = audit->add_subcommand(
-        "solver", "Property-test an external MAPF solver on tiny instances against the exact oracle");
+        "solver",
+        "Property-test an external MAPF solver on tiny instances against the exact oracle");
     sv->add_option("--cmd", so->cmd,
-                   "Shell command template with {map} {scen} {k} {out} {time} (also {time_ceil} {time_ms} {bin}), "
+                   "Shell command template with {map} {scen} {k} {out} {time} (also {time_ceil} "
+                   "{time_ms} {bin}), "
                    "e.g. './lacam -m {map} -i {scen} -N {k} -o {out} -t {time_ceil}'");
     sv->add_option("--preset", so->preset,
-                   "A known solver's command, plan format, promise and timeout messages: cbsh2rtc, eecbs, lacam3 "
+                   "A known solver's command, plan format, promise and timeout messages: cbsh2rtc, "
+                   "eecbs, lacam3 "
                    "(with --bin)");
-    sv->add_option("--bin", so->bin, "The solver's program, for {bin} in the command (with --preset)");
+    sv->add_option("--bin", so->bin,
+                   "The solver's program, for {bin} in the command (with --preset)");
     sv->add_option("--format", so->format,
-                   "Plan format the solver writes: auto, json, lacam, cbsh, tracker (default: the preset's, or auto)");
-    sv->add_option("--expect", so->expect,
-                   "optimal, bounded:W (SOC <= W x optimum) or feasible (default: the preset's, or optimal)");
-    add_real(sv, "--timeout-per-run", so->timeout_s, "Seconds per run ({time}); killed a little later",
-             seconds_range())
+                   "Plan format the solver writes: auto, json, lacam, cbsh, tracker (default: the "
+                   "preset's, or auto)");
+    sv->add_option(
+        "--expect", so->expect,
+        "optimal, bounded:W (SOC <= W x optimum) or feasible (default: the preset's, or optimal)");
+    add_real(sv, "--timeout-per-run", so->timeout_s,
+             "Seconds per run ({time}); killed a little later", seconds_range())
         ->capture_default_str();
-    add_campaign_options(sv, *so, "Save the shrunk counterexample here (.map, .scen, plan, report, optimal plan)");
+    add_campaign_options(
+        sv, *so, "Save the shrunk counterexample here (.map, .scen, plan, report, optimal plan)");
     return {sv, [so] { return run_solver_audit(*so); }};
 }
 

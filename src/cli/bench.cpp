@@ -10,17 +10,17 @@
 #include <memory>
 #include <set>
 
-#include "bench/external.hpp"
 #include "bench/distribute.hpp"
+#include "bench/external.hpp"
 #include "bench/report.hpp"
 #include "bench/results.hpp"
 #include "bench/runner.hpp"
 #include "bench/suite.hpp"
 #include "cli/commands.hpp"
 #include "cli/numbers.hpp"
-#include "io/output_files.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
+#include "io/output_files.hpp"
 
 namespace hocbs::cli {
 
@@ -68,7 +68,9 @@ void require_program(const std::string& option, const std::string& path) {
     if (path.empty()) return;
     std::error_code ec;
     if (!fs::is_regular_file(path, ec) || ::access(path.c_str(), X_OK) != 0)
-        throw InputError(path, 0, option + ": not an executable file (build CBSH2-RTC first: docs/benchmarks.md)");
+        throw InputError(
+            path, 0,
+            option + ": not an executable file (build CBSH2-RTC first: docs/benchmarks.md)");
 }
 
 std::string self_path() {
@@ -77,7 +79,9 @@ std::string self_path() {
     return ec ? std::string("hocbs") : p.string();
 }
 
-void write_text(const std::string& path, const std::string& text) { write_file_atomically(path, text); }
+void write_text(const std::string& path, const std::string& text) {
+    write_file_atomically(path, text);
+}
 
 bool any_failure(const RunRecord& r) {
     return r.valid == "0" || r.status == "crashed" || r.status == "error";
@@ -87,7 +91,8 @@ bool any_failure(const RunRecord& r) {
 std::vector<Job> load_jobs(const BenchOptions& o, std::size_t* skipped) {
     const Suite suite = read_suite(o.suite);
     ExpandOptions ex;
-    ex.benchmarks_root = o.benchmarks.empty() ? default_benchmarks_root(fs::path(o.suite)) : fs::path(o.benchmarks);
+    ex.benchmarks_root =
+        o.benchmarks.empty() ? default_benchmarks_root(fs::path(o.suite)) : fs::path(o.benchmarks);
     if (!o.work_dir.empty()) {
         ex.work_dir = o.work_dir;
     } else if (const fs::path repo = find_repo_root(fs::path(o.suite)); !repo.empty()) {
@@ -108,15 +113,18 @@ std::vector<Job> load_jobs(const BenchOptions& o, std::size_t* skipped) {
         // One file per run, named by the run's identity (suite, instance, k, variant).
         for (Job& j : jobs) {
             std::string name;
-            for (const char ch : j.key()) name += std::isalnum(static_cast<unsigned char>(ch)) || ch == '+' ? ch : '_';
-            j.certificate = (fs::absolute(o.certificates) / (name + ".cert")).lexically_normal().string();
+            for (const char ch : j.key())
+                name += std::isalnum(static_cast<unsigned char>(ch)) || ch == '+' ? ch : '_';
+            j.certificate =
+                (fs::absolute(o.certificates) / (name + ".cert")).lexically_normal().string();
         }
     }
     *skipped = 0;
     if (o.resume && !o.output.empty() && fs::exists(o.output)) {
         std::set<std::string> have;
         for (const RunRecord& r : read_results(o.output)) have.insert(r.key());
-        const auto end = std::remove_if(jobs.begin(), jobs.end(), [&](const Job& j) { return have.count(j.key()) > 0; });
+        const auto end = std::remove_if(jobs.begin(), jobs.end(),
+                                        [&](const Job& j) { return have.count(j.key()) > 0; });
         *skipped = static_cast<std::size_t>(jobs.end() - end);
         jobs.erase(end, jobs.end());
     }
@@ -127,7 +135,8 @@ int run_suite(const BenchOptions& o) {
     // The suite is the input; the results CSV is read too when resuming, and is
     // meant to be appended to, but never by a job list or the Slurm script.
     refuse_to_overwrite_inputs({o.output}, {o.suite});
-    refuse_to_overwrite_inputs({o.jobs_file, o.slurm, o.slurm.empty() ? "" : o.slurm + ".jobs"}, {o.suite, o.output});
+    refuse_to_overwrite_inputs({o.jobs_file, o.slurm, o.slurm.empty() ? "" : o.slurm + ".jobs"},
+                               {o.suite, o.output});
     std::size_t skipped = 0;
     const std::vector<Job> jobs = load_jobs(o, &skipped);
     if (o.list) {
@@ -139,7 +148,7 @@ int run_suite(const BenchOptions& o) {
         std::cerr << "hocbs: " << o.suite << ": the suite expands to no runs\n";
         return kExitFailure;
     }
-    const std::string parts = !o.parts.empty() ? o.parts
+    const std::string parts = !o.parts.empty()    ? o.parts
                               : !o.output.empty() ? o.output + ".parts"
                                                   : std::string("bench-parts");
     const std::string hocbs = o.hocbs.empty() ? self_path() : o.hocbs;
@@ -164,15 +173,18 @@ int run_suite(const BenchOptions& o) {
                 so.memory_limit_mb = std::max(so.memory_limit_mb, j.memory_limit_mb);
             }
             write_text(o.slurm, slurm_script(so));
-            std::cerr << "hocbs: wrote the Slurm array script " << o.slurm << " (sbatch " << o.slurm << ")\n";
+            std::cerr << "hocbs: wrote the Slurm array script " << o.slurm << " (sbatch " << o.slurm
+                      << ")\n";
         }
         std::cerr << "hocbs: then: hocbs bench merge " << abs_parts
-                  << (o.output.empty() ? std::string(" -o RESULTS.csv") : " " + o.output + " -o " + o.output + " --in-place")
+                  << (o.output.empty() ? std::string(" -o RESULTS.csv")
+                                       : " " + o.output + " -o " + o.output + " --in-place")
                   << '\n';
         return kExitOk;
     }
     if (o.output.empty()) {
-        std::cerr << "hocbs: bench: -o RESULTS.csv is required (or --jobs-file / --slurm / --list)\n";
+        std::cerr
+            << "hocbs: bench: -o RESULTS.csv is required (or --jobs-file / --slurm / --list)\n";
         return kExitBadInput;
     }
     // Rows go to the file as runs finish (flushed), so an interrupted run can --resume.
@@ -182,7 +194,8 @@ int run_suite(const BenchOptions& o) {
         if (text.substr(0, text.find('\n')) != csv_header())
             throw InputError(o.output, 1,
                              "the columns differ from this build's; merge it into a new file first "
-                             "(hocbs bench merge " + o.output + " -o NEW.csv)");
+                             "(hocbs bench merge " +
+                                 o.output + " -o NEW.csv)");
         if (!text.empty() && text.back() != '\n') {
             std::ofstream fix(o.output, std::ios::binary | std::ios::app);
             fix << '\n';
@@ -194,7 +207,8 @@ int run_suite(const BenchOptions& o) {
     std::ofstream out(o.output, std::ios::binary | (append ? std::ios::app : std::ios::trunc));
     if (!out) throw InputError(o.output, 0, "cannot write file");
     if (!append) out << csv_header() << '\n' << std::flush;
-    if (skipped) std::cerr << "hocbs: resuming: " << skipped << " runs already in " << o.output << '\n';
+    if (skipped)
+        std::cerr << "hocbs: resuming: " << skipped << " runs already in " << o.output << '\n';
 
     const bool tty = ::isatty(2) != 0;
     std::size_t solved = 0, failures = 0;
@@ -207,28 +221,33 @@ int run_suite(const BenchOptions& o) {
         if (r.solved()) ++solved;
         if (any_failure(r)) {
             ++failures;
-            std::cerr << (tty ? "\r\033[K" : "") << "hocbs: " << r.status << (r.valid == "0" ? " INVALID PLAN" : "")
-                      << ": " << r.key() << ": " << (r.violation.empty() ? r.reason : r.violation) << '\n';
+            std::cerr << (tty ? "\r\033[K" : "") << "hocbs: " << r.status
+                      << (r.valid == "0" ? " INVALID PLAN" : "") << ": " << r.key() << ": "
+                      << (r.violation.empty() ? r.reason : r.violation) << '\n';
         }
     };
     ro.on_progress = [&](const Progress& p) {
         const bool final = p.done == p.total;
         if (tty) {
-            std::cerr << "\r\033[K[bench] " << format_progress(p) << (final ? "\n" : "") << std::flush;
-        } else if ((p.done != last_done && p.elapsed_s - last_print >= 5) || (final && p.done != last_done)) {
+            std::cerr << "\r\033[K[bench] " << format_progress(p) << (final ? "\n" : "")
+                      << std::flush;
+        } else if ((p.done != last_done && p.elapsed_s - last_print >= 5) ||
+                   (final && p.done != last_done)) {
             std::cerr << "[bench] " << format_progress(p) << '\n';
             last_print = p.elapsed_s;
             last_done = p.done;
         }
     };
     run_jobs(jobs, ro);
-    std::cerr << "hocbs: " << jobs.size() << " runs: " << solved << " solved and validated, " << failures
-              << " failed (invalid plan, crash or error); results in " << o.output << '\n';
+    std::cerr << "hocbs: " << jobs.size() << " runs: " << solved << " solved and validated, "
+              << failures << " failed (invalid plan, crash or error); results in " << o.output
+              << '\n';
     return failures ? kExitFailure : kExitOk;
 }
 
 int run_one(const BenchOptions& o) {
-    refuse_to_overwrite_inputs({o.one_output, o.one.certificate}, {o.one.map_path, o.one.scen_path});
+    refuse_to_overwrite_inputs({o.one_output, o.one.certificate},
+                               {o.one.map_path, o.one.scen_path});
     Job job = o.one;
     if (job.map_name.empty()) job.map_name = fs::path(job.map_path).stem().string();
     if (job.scen.empty()) job.scen = job.scen_path;
@@ -236,7 +255,9 @@ int run_one(const BenchOptions& o) {
     if (job.suite.empty()) job.suite = "adhoc";
     require_program("--cbsh2rtc", job.external_bin);
     if (!job.external_bin.empty() && job.solver != cbsh2rtc_solver_name())
-        throw InputError("--solver", 0, "with --cbsh2rtc the solver is " + cbsh2rtc_solver_name() + ", not '" + job.solver + "'");
+        throw InputError("--solver", 0,
+                         "with --cbsh2rtc the solver is " + cbsh2rtc_solver_name() + ", not '" +
+                             job.solver + "'");
     const RunRecord r = run_job(job, true);
     const std::string text = csv_header() + "\n" + csv_row(r) + "\n";
     if (o.one_output.empty() || o.one_output == "-") {
@@ -248,8 +269,8 @@ int run_one(const BenchOptions& o) {
         fs::rename(tmp, o.one_output);
     }
     if (any_failure(r)) {
-        std::cerr << "hocbs: " << r.status << ": " << r.key() << ": " << (r.violation.empty() ? r.reason : r.violation)
-                  << '\n';
+        std::cerr << "hocbs: " << r.status << ": " << r.key() << ": "
+                  << (r.violation.empty() ? r.reason : r.violation) << '\n';
         return r.status == "error" ? kExitBadInput : kExitFailure;
     }
     return kExitOk;
@@ -268,9 +289,10 @@ int merge(const BenchOptions& o) {
         }
         for (const std::string& f : files)
             if (same_file(f, o.merge_output))
-                throw InputError(o.merge_output, 0,
-                                 "refusing to overwrite the input file " + f +
-                                     " (choose another -o, or --in-place to replace it with the merge)");
+                throw InputError(
+                    o.merge_output, 0,
+                    "refusing to overwrite the input file " + f +
+                        " (choose another -o, or --in-place to replace it with the merge)");
     }
     std::vector<std::vector<RunRecord>> lists;
     std::size_t files = 0;
@@ -278,7 +300,8 @@ int merge(const BenchOptions& o) {
         if (fs::is_directory(in)) {
             std::vector<std::string> parts;
             for (const auto& e : fs::directory_iterator(in))
-                if (e.is_regular_file() && e.path().extension() == ".csv") parts.push_back(e.path().string());
+                if (e.is_regular_file() && e.path().extension() == ".csv")
+                    parts.push_back(e.path().string());
             std::sort(parts.begin(), parts.end(), natural_less);
             for (const std::string& p : parts) {
                 lists.push_back(read_results(p));
@@ -302,7 +325,8 @@ int merge(const BenchOptions& o) {
         if (!out) throw InputError(tmp, 0, "cannot write file");
     }
     fs::rename(tmp, o.merge_output);
-    std::cerr << "hocbs: merged " << files << " files into " << merged.size() << " rows: " << o.merge_output << '\n';
+    std::cerr << "hocbs: merged " << files << " files into " << merged.size()
+              << " rows: " << o.merge_output << '\n';
     return kExitOk;
 }
 
@@ -338,63 +362,87 @@ Action add_bench(CLI::App& app) {
     bench->add_option("suite", o->suite, "Suite file (JSON, see instances/suites/README.md)");
     bench->add_option("-o,--output", o->output, "Results CSV (rows are appended as runs finish)");
     bench->add_flag("--resume", o->resume, "Skip runs already in the results CSV");
-    add_whole(bench, "-j,--jobs", o->jobs, "Runs at a time (one process each)", {1, 1024, "processes"})
+    add_whole(bench, "-j,--jobs", o->jobs, "Runs at a time (one process each)",
+              {1, 1024, "processes"})
         ->capture_default_str();
     bench->add_option("--jobs-file", o->jobs_file,
                       "Write the runs as a job list for GNU parallel instead of running them");
-    bench->add_option("--slurm", o->slurm, "Write a Slurm job-array script (and its job list FILE.jobs)");
-    bench->add_option("--parts", o->parts, "Folder for the job list's one-row CSVs (default: RESULTS.csv.parts)");
+    bench->add_option("--slurm", o->slurm,
+                      "Write a Slurm job-array script (and its job list FILE.jobs)");
+    bench->add_option("--parts", o->parts,
+                      "Folder for the job list's one-row CSVs (default: RESULTS.csv.parts)");
     bench->add_option("--hocbs", o->hocbs, "hocbs program named in job lists (default: this one)");
-    bench->add_option("--work-dir", o->work_dir,
-                      "Where generated instances are written (default: build/bench-work in the clone)");
+    bench->add_option(
+        "--work-dir", o->work_dir,
+        "Where generated instances are written (default: build/bench-work in the clone)");
     bench->add_option("--benchmarks", o->benchmarks,
-                      "MovingAI data folder (default: $HOCBS_BENCHMARKS, else ../shared/benchmarks beside the clone)");
-    add_real(bench, "-t,--time-limit", o->time_limit, "Override the suite's time limit (seconds)", seconds_range());
-    bench->add_option("--variants", o->variants, "Run these variants instead of the suite's (comma-separated)")
+                      "MovingAI data folder (default: $HOCBS_BENCHMARKS, else ../shared/benchmarks "
+                      "beside the clone)");
+    add_real(bench, "-t,--time-limit", o->time_limit, "Override the suite's time limit (seconds)",
+             seconds_range());
+    bench
+        ->add_option("--variants", o->variants,
+                     "Run these variants instead of the suite's (comma-separated)")
         ->delimiter(',');
     add_whole(bench, "--max-instances", o->max_instances,
-              "At most N scenario files per pattern and k, and N seeds per generated entry (a quick subset)",
+              "At most N scenario files per pattern and k, and N seeds per generated entry (a "
+              "quick subset)",
               {1, 1'000'000, "instances"});
-    bench->add_option("--certificates", o->certificates,
-                      "Write each run's certificate (optimal or lower bound) into this folder, one file per run "
-                      "(docs/certificates.md)");
+    bench->add_option(
+        "--certificates", o->certificates,
+        "Write each run's certificate (optimal or lower bound) into this folder, one file per run "
+        "(docs/certificates.md)");
     bench->add_flag("--skip-unavailable", o->skip_unavailable,
                     "Skip (with a warning) the suite's variants this build does not have");
     bench->add_flag("--list", o->list, "Print the runs (keys) and exit");
     bench->add_option("--cbsh2rtc", o->cbsh2rtc,
-                      "A CBSH2-RTC binary (Jiaoyang-Li/CBSH2-RTC, built by you): run it beside the variants on every "
+                      "A CBSH2-RTC binary (Jiaoyang-Li/CBSH2-RTC, built by you): run it beside the "
+                      "variants on every "
                       "instance, alternating which goes first (scripts/bench-vs-cbsh2rtc)");
 
     CLI::App* one = bench->add_subcommand("run-one", "Run one job (a line of a --jobs-file list)");
     one->add_option("--map", o->one.map_path, "MovingAI .map file")->required();
     one->add_option("--scen", o->one.scen_path, "MovingAI .scen file")->required();
-    add_whole(one, "-k", o->one.k, "Number of agents (the first k rows)", agents_range())->required();
+    add_whole(one, "-k", o->one.k, "Number of agents (the first k rows)", agents_range())
+        ->required();
     one->add_option("--solver", o->one.solver, "Variant")->required();
-    add_real(one, "--time-limit", o->one.time_limit_s, "Time limit in seconds", seconds_range())->capture_default_str();
-    add_whole(one, "--memory-limit", o->one.memory_limit_mb, "Memory limit in MB", memory_mb_range())
+    add_real(one, "--time-limit", o->one.time_limit_s, "Time limit in seconds", seconds_range())
+        ->capture_default_str();
+    add_whole(one, "--memory-limit", o->one.memory_limit_mb, "Memory limit in MB",
+              memory_mb_range())
         ->capture_default_str();
     add_whole(one, "--seed", o->one.seed, "Tie-breaking seed (0: none)", seed_range());
     one->add_option("--suite", o->one.suite, "Suite name (results column)");
-    one->add_option("--map-name", o->one.map_name, "Map name (results column; default: the map's stem)");
+    one->add_option("--map-name", o->one.map_name,
+                    "Map name (results column; default: the map's stem)");
     one->add_option("--scen-name", o->one.scen, "Scenario as shown in results (default: --scen)");
     one->add_option("--instance", o->one.instance, "Instance id (default: the scenario's stem)");
-    one->add_option("-o,--output", o->one_output, "Write header + row to this CSV (default: stdout)");
-    one->add_option("--certificate", o->one.certificate, "Write the run's certificate to this file");
-    one->add_option("--cbsh2rtc", o->one.external_bin, "Run this CBSH2-RTC binary (--solver CBSH2-RTC)");
+    one->add_option("-o,--output", o->one_output,
+                    "Write header + row to this CSV (default: stdout)");
+    one->add_option("--certificate", o->one.certificate,
+                    "Write the run's certificate to this file");
+    one->add_option("--cbsh2rtc", o->one.external_bin,
+                    "Run this CBSH2-RTC binary (--solver CBSH2-RTC)");
 
-    CLI::App* mg = bench->add_subcommand("merge", "Merge results CSVs and folders of parts into one CSV");
+    CLI::App* mg =
+        bench->add_subcommand("merge", "Merge results CSVs and folders of parts into one CSV");
     mg->add_option("inputs", o->merge_inputs, "CSV files or folders of *.csv")->required();
-    mg->add_option("-o,--output", o->merge_output, "Merged CSV (one row per run; later inputs win)")->required();
+    mg->add_option("-o,--output", o->merge_output, "Merged CSV (one row per run; later inputs win)")
+        ->required();
     mg->add_flag("--in-place", o->merge_in_place,
-                 "Allow -o to be one of the inputs (replaced atomically by the merge, e.g. merge PARTS R.csv -o "
+                 "Allow -o to be one of the inputs (replaced atomically by the merge, e.g. merge "
+                 "PARTS R.csv -o "
                  "R.csv --in-place)");
 
-    CLI::App* rep = bench->add_subcommand("report", "Plots (PNG via gnuplot) and Markdown tables from a results CSV");
+    CLI::App* rep = bench->add_subcommand(
+        "report", "Plots (PNG via gnuplot) and Markdown tables from a results CSV");
     rep->add_option("results", o->report_input, "Results CSV")->required();
     rep->add_option("-o,--output", o->report_dir, "Output folder")->required();
-    rep->add_option("--compare", o->compare,
-                    "A,B: a Table 1 style comparison of two variants (repeatable; default: each X with X+h)");
-    rep->add_flag("--no-plots", o->no_plots, "Write the gnuplot data and script but do not run gnuplot");
+    rep->add_option(
+        "--compare", o->compare,
+        "A,B: a Table 1 style comparison of two variants (repeatable; default: each X with X+h)");
+    rep->add_flag("--no-plots", o->no_plots,
+                  "Write the gnuplot data and script but do not run gnuplot");
     rep->add_option("--gnuplot", o->gnuplot, "gnuplot program")->capture_default_str();
 
     return [o, one, mg, rep]() -> int {
@@ -403,7 +451,8 @@ Action add_bench(CLI::App& app) {
             if (mg->parsed()) return merge(*o);
             if (rep->parsed()) return report(*o);
             if (o->suite.empty()) {
-                std::cerr << "hocbs: bench: a suite file is required (or one of run-one, merge, report)\n";
+                std::cerr << "hocbs: bench: a suite file is required (or one of run-one, merge, "
+                             "report)\n";
                 return kExitBadInput;
             }
             return run_suite(*o);

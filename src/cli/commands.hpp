@@ -16,10 +16,10 @@ using Action = std::function<int()>;
 
 // Exit codes shared by all subcommands.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;    // a check failed (audit, validation)
-inline constexpr int kExitBadInput = 2;   // unreadable input, bad arguments
-inline constexpr int kExitLimit = 3;      // a time or node limit was reached
-inline constexpr int kExitInfeasible = 4; // proven to have no solution
+inline constexpr int kExitFailure = 1;     // a check failed (audit, validation)
+inline constexpr int kExitBadInput = 2;    // unreadable input, bad arguments
+inline constexpr int kExitLimit = 3;       // a time or node limit was reached
+inline constexpr int kExitInfeasible = 4;  // proven to have no solution
 
 // Prints "hocbs: MESSAGE" on stderr; returns kExitBadInput.
 inline int bad_input(const std::string& message) {

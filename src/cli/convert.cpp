@@ -5,11 +5,11 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "io/output_files.hpp"
 #include "cli/numbers.hpp"
 #include "convert/plan_convert.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
+#include "io/output_files.hpp"
 
 namespace hocbs::cli {
 
@@ -98,9 +98,8 @@ Action add_convert(CLI::App& app) {
             return kExitOk;
         }
         write_file_atomically(opt->output, text);
-        std::cout << "wrote " << opt->output << " (" << opt->to << ", "
-                  << plan.paths.size() << " paths, from " << mapfv::to_string(plan.format)
-                  << ")\n";
+        std::cout << "wrote " << opt->output << " (" << opt->to << ", " << plan.paths.size()
+                  << " paths, from " << mapfv::to_string(plan.format) << ")\n";
         return kExitOk;
     };
 }

@@ -29,13 +29,17 @@ constexpr std::uint64_t kMaxSide = 4096;
 WholeRange side(int min = 1) { return {min, kMaxSide, "cells"}; }
 
 void common(CLI::App* sub, GenOptions& o, int& agents) {
-    add_whole(sub, "-k,--agents", agents, "Number of agents", agents_range())->capture_default_str();
-    add_whole(sub, "--seed", o.seed, "Seed (same parameters and seed: same instance on every platform)",
-              seed_range())
+    add_whole(sub, "-k,--agents", agents, "Number of agents", agents_range())
         ->capture_default_str();
-    CLI::Option* prefix = sub->add_option("-o,--output", o.prefix, "Writes PREFIX.map and PREFIX.scen");
-    CLI::Option* map = sub->add_option("--map", o.map, "Write the map to this file (with --scen, instead of -o)");
-    CLI::Option* scen = sub->add_option("--scen", o.scen, "Write the scenario to this file (with --map)");
+    add_whole(sub, "--seed", o.seed,
+              "Seed (same parameters and seed: same instance on every platform)", seed_range())
+        ->capture_default_str();
+    CLI::Option* prefix =
+        sub->add_option("-o,--output", o.prefix, "Writes PREFIX.map and PREFIX.scen");
+    CLI::Option* map =
+        sub->add_option("--map", o.map, "Write the map to this file (with --scen, instead of -o)");
+    CLI::Option* scen =
+        sub->add_option("--scen", o.scen, "Write the scenario to this file (with --map)");
     map->needs(scen)->excludes(prefix);
     scen->needs(map)->excludes(prefix);
     sub->add_flag("-q,--quiet", o.quiet, "Print nothing on stdout");
@@ -50,11 +54,13 @@ Action add_gen(CLI::App& app) {
     gen->require_subcommand(1);
 
     CLI::App* random = gen->add_subcommand(
-        "random", "Random grid with an obstacle ratio; agents only in its largest connected component");
+        "random",
+        "Random grid with an obstacle ratio; agents only in its largest connected component");
     add_whole(random, "--width", o->random.width, "Grid width", side())->capture_default_str();
     add_whole(random, "--height", o->random.height, "Grid height", side())->capture_default_str();
     add_real(random, "--obstacles", o->random.obstacles,
-             "Fraction of blocked cells: round(ratio x cells) of them, halves up", {0, 1, false, "", true})
+             "Fraction of blocked cells: round(ratio x cells) of them, halves up",
+             {0, 1, false, "", true})
         ->capture_default_str();
     common(random, *o, o->random.agents);
 
@@ -63,30 +69,37 @@ Action add_gen(CLI::App& app) {
     add_whole(empty, "--height", o->empty.height, "Grid height", side())->capture_default_str();
     common(empty, *o, o->empty.agents);
 
-    CLI::App* wh = gen->add_subcommand(
-        "warehouse",
-        "Warehouse: shelf blocks and aisles; agents from the left side columns to the right or back "
-        "(defaults: the 79x31 map of the CBS papers)");
+    CLI::App* wh = gen->add_subcommand("warehouse",
+                                       "Warehouse: shelf blocks and aisles; agents from the left "
+                                       "side columns to the right or back "
+                                       "(defaults: the 79x31 map of the CBS papers)");
     add_whole(wh, "--side-columns", o->warehouse.side_columns, "Free columns on each side", side())
         ->capture_default_str();
     add_whole(wh, "--shelf-columns", o->warehouse.shelf_columns, "Shelf blocks per row", side())
         ->capture_default_str();
-    add_whole(wh, "--shelf-rows", o->warehouse.shelf_rows, "Rows of shelf blocks", side())->capture_default_str();
-    add_whole(wh, "--shelf-length", o->warehouse.shelf_length, "Horizontal cells per shelf block", side())
+    add_whole(wh, "--shelf-rows", o->warehouse.shelf_rows, "Rows of shelf blocks", side())
         ->capture_default_str();
-    add_whole(wh, "--shelf-depth", o->warehouse.shelf_depth, "Vertical cells per shelf block", side())
+    add_whole(wh, "--shelf-length", o->warehouse.shelf_length, "Horizontal cells per shelf block",
+              side())
+        ->capture_default_str();
+    add_whole(wh, "--shelf-depth", o->warehouse.shelf_depth, "Vertical cells per shelf block",
+              side())
         ->capture_default_str();
     add_whole(wh, "--aisle", o->warehouse.aisle, "Aisle width", side())->capture_default_str();
     common(wh, *o, o->warehouse.agents);
 
     CLI::App* corr = gen->add_subcommand(
-        "corridor", "One-cell corridor with side pockets; agents cross it in both directions (head-on stress)");
-    add_whole(corr, "--length", o->corridor.length, "Corridor length", side(2))->capture_default_str();
-    add_whole(corr, "--pocket-every", o->corridor.pocket_every, "A pocket every this many columns", side())
+        "corridor",
+        "One-cell corridor with side pockets; agents cross it in both directions (head-on stress)");
+    add_whole(corr, "--length", o->corridor.length, "Corridor length", side(2))
         ->capture_default_str();
-    add_whole(corr, "--pocket-depth", o->corridor.pocket_depth, "Cells per pocket", side(0))->capture_default_str();
-    add_whole(corr, "--end-zone", o->corridor.end_zone, "Columns at each end for starts/goals (0: length/3)",
-              side(0))
+    add_whole(corr, "--pocket-every", o->corridor.pocket_every, "A pocket every this many columns",
+              side())
+        ->capture_default_str();
+    add_whole(corr, "--pocket-depth", o->corridor.pocket_depth, "Cells per pocket", side(0))
+        ->capture_default_str();
+    add_whole(corr, "--end-zone", o->corridor.end_zone,
+              "Columns at each end for starts/goals (0: length/3)", side(0))
         ->capture_default_str();
     common(corr, *o, o->corridor.agents);
 
@@ -125,8 +138,8 @@ Action add_gen(CLI::App& app) {
         write_instance(inst, map, scen);
         if (!o->quiet)
             std::cout << name << ": " << inst.grid.width() << "x" << inst.grid.height() << ", "
-                      << inst.grid.num_free() << " free cells, " << inst.num_agents() << " agents -> " << map
-                      << ", " << scen << '\n';
+                      << inst.grid.num_free() << " free cells, " << inst.num_agents()
+                      << " agents -> " << map << ", " << scen << '\n';
         return kExitOk;
     };
 }

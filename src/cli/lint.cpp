@@ -33,17 +33,20 @@ std::string percent(double x) {
 
 Action add_lint(CLI::App& app) {
     auto opt = std::make_shared<LintCliOptions>();
-    CLI::App* sub = app.add_subcommand("lint", "Report everything an instance (map + scenario) gets wrong");
+    CLI::App* sub =
+        app.add_subcommand("lint", "Report everything an instance (map + scenario) gets wrong");
     sub->add_option("map", opt->map, "MovingAI .map file")->required();
     sub->add_option("scen", opt->scen, "MovingAI .scen file")->required();
-    CLI::Option* k = add_whole(sub, "-k,--num-agents", opt->k, "The first k rows are the agents (default: all)",
-                               agents_range());
-    sub->add_option("--blocked", opt->blocked, "Map characters that are obstacles")->capture_default_str();
+    CLI::Option* k = add_whole(sub, "-k,--num-agents", opt->k,
+                               "The first k rows are the agents (default: all)", agents_range());
+    sub->add_option("--blocked", opt->blocked, "Map characters that are obstacles")
+        ->capture_default_str();
     sub->add_flag("--json", opt->json, "Machine-readable report");
     sub->add_flag("--no-feasibility", opt->no_feasibility, "Skip the exact feasibility test");
-    sub->add_flag("--forbid-rotations,--forbid-following", opt->forbid_rotations,
-                  "Decide feasibility for mapf-validate's --forbid-rotations (or --forbid-following) model: "
-                  "one agent moves into an empty cell at a time");
+    sub->add_flag(
+        "--forbid-rotations,--forbid-following", opt->forbid_rotations,
+        "Decide feasibility for mapf-validate's --forbid-rotations (or --forbid-following) model: "
+        "one agent moves into an empty cell at a time");
     return [opt, k] {
         audit::LintOptions lo;
         if (k->count() > 0) lo.k = opt->k;
@@ -54,7 +57,9 @@ Action add_lint(CLI::App& app) {
         const audit::LintStats& s = r.stats;
         if (opt->json) {
             nlohmann::ordered_json j;
-            j["verdict"] = r.unreadable ? "unreadable" : r.clean() ? (r.warnings() ? "warnings" : "clean") : "errors";
+            j["verdict"] = r.unreadable ? "unreadable"
+                           : r.clean()  ? (r.warnings() ? "warnings" : "clean")
+                                        : "errors";
             j["errors"] = r.errors();
             j["warnings"] = r.warnings();
             nlohmann::ordered_json findings = nlohmann::ordered_json::array();
@@ -75,28 +80,34 @@ Action add_lint(CLI::App& app) {
                           {"rows", s.rows},
                           {"agents", s.agents},
                           {"agent_density", s.agent_density},
-                          {"sum_of_distances", s.sum_of_distances < 0 ? nlohmann::ordered_json(nullptr)
-                                                                      : nlohmann::ordered_json(s.sum_of_distances)}};
+                          {"sum_of_distances", s.sum_of_distances < 0
+                                                   ? nlohmann::ordered_json(nullptr)
+                                                   : nlohmann::ordered_json(s.sum_of_distances)}};
             std::cout << j.dump(2) << '\n';
         } else {
             for (const audit::LintFinding& f : r.findings) {
                 std::cout << f.file;
                 if (f.line > 0) std::cout << ':' << f.line;
-                std::cout << ": " << audit::to_string(f.severity) << ": " << f.message << " [" << f.code << "]\n";
+                std::cout << ": " << audit::to_string(f.severity) << ": " << f.message << " ["
+                          << f.code << "]\n";
             }
             if (s.width > 0) {
-                std::cout << "map: " << s.width << "x" << s.height << ", " << s.free_cells << " free cells, obstacles "
-                          << percent(s.obstacle_ratio) << ", " << s.components << " connected component"
+                std::cout << "map: " << s.width << "x" << s.height << ", " << s.free_cells
+                          << " free cells, obstacles " << percent(s.obstacle_ratio) << ", "
+                          << s.components << " connected component"
                           << (s.components == 1 ? "" : "s") << "\n";
-                std::cout << "scenario: " << s.rows << (s.rows == 1 ? " row, " : " rows, ") << s.agents
-                          << (s.agents == 1 ? " agent" : " agents") << ", density "
+                std::cout << "scenario: " << s.rows << (s.rows == 1 ? " row, " : " rows, ")
+                          << s.agents << (s.agents == 1 ? " agent" : " agents") << ", density "
                           << percent(s.agent_density);
-                if (s.sum_of_distances >= 0) std::cout << ", sum of distances " << s.sum_of_distances;
+                if (s.sum_of_distances >= 0)
+                    std::cout << ", sum of distances " << s.sum_of_distances;
                 std::cout << '\n';
             }
-            std::cout << (r.unreadable ? "unreadable" : r.clean() ? "clean" : "errors") << ": " << r.errors()
-                      << " error" << (r.errors() == 1 ? "" : "s") << ", " << r.warnings() << " warning"
-                      << (r.warnings() == 1 ? "" : "s") << '\n';
+            std::cout << (r.unreadable ? "unreadable"
+                          : r.clean()  ? "clean"
+                                       : "errors")
+                      << ": " << r.errors() << " error" << (r.errors() == 1 ? "" : "s") << ", "
+                      << r.warnings() << " warning" << (r.warnings() == 1 ? "" : "s") << '\n';
         }
         return r.unreadable ? kExitBadInput : r.clean() ? kExitOk : kExitFailure;
     };

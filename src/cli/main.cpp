@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "process/child_processes.hpp"
 #include "io/input_error.hpp"
+#include "process/child_processes.hpp"
 
 int main(int argc, char** argv) {
     // Children (bench runs, audited solvers, gnuplot) stop when hocbs is stopped.

@@ -43,9 +43,9 @@ template <class T>
 CLI::Option* add_whole(CLI::App* app, const std::string& names, T& value, const std::string& help,
                        const WholeRange& range) {
     return app->add_option(names, value, help)
-        ->check(CLI::Validator([range](std::string& text) { return check_whole(text, range); },
-                               "INT in [" + std::to_string(range.min) + ", " + std::to_string(range.max) +
-                                   "]"));
+        ->check(CLI::Validator(
+            [range](std::string& text) { return check_whole(text, range); },
+            "INT in [" + std::to_string(range.min) + ", " + std::to_string(range.max) + "]"));
 }
 
 template <class T>

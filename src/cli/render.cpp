@@ -7,11 +7,11 @@
 
 #include "audit/validation.hpp"
 #include "cli/commands.hpp"
-#include "io/output_files.hpp"
 #include "cli/numbers.hpp"
 #include "convert/plan_convert.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
+#include "io/output_files.hpp"
 #include "render/svg.hpp"
 
 namespace hocbs::cli {
@@ -45,7 +45,8 @@ Action add_render(CLI::App& app) {
         "render", "Draw an instance and a plan as SVG (static, at one time, or animated)");
     sub->add_option("-m,--map", opt->map, "MovingAI .map file")->required();
     sub->add_option("-a,--agents", opt->scen, "MovingAI .scen file")->required();
-    add_whole(sub, "-k,--num-agents", opt->k, "Number of agents (the first k rows)", agents_range())->required();
+    add_whole(sub, "-k,--num-agents", opt->k, "Number of agents (the first k rows)", agents_range())
+        ->required();
     sub->add_option("--plan", opt->plan,
                     "Plan file (json, lacam, cbsh or tracker); without it the instance is solved");
     sub->add_option("--from", opt->from, "Format of --plan: auto, json, lacam, cbsh, tracker")
@@ -54,12 +55,14 @@ Action add_render(CLI::App& app) {
     sub->add_flag("--flip-up-down", opt->flip_up_down,
                   "MAPF Tracker plan: read 'u' as y+1 and 'd' as y-1");
     sub->add_option("-o,--output", opt->output, "SVG file to write")->required();
-    CLI::Option* time = add_whole(sub, "--time", opt->time, "Also draw the agents where they are at this time",
-                                  {0, 1'000'000'000, "time steps"});
+    CLI::Option* time =
+        add_whole(sub, "--time", opt->time, "Also draw the agents where they are at this time",
+                  {0, 1'000'000'000, "time steps"});
     sub->add_flag("--animate", opt->animate,
                   "Animated SVG (SMIL) that plays the plan, with a time counter")
         ->excludes(time);
-    add_real(sub, "--step", opt->step_s, "Animation: seconds per time step", {0.01, 60, false, "seconds"})
+    add_real(sub, "--step", opt->step_s, "Animation: seconds per time step",
+             {0.01, 60, false, "seconds"})
         ->capture_default_str();
     add_real(sub, "--cell-size", opt->cell_px, "Pixels per cell (default: about 800 px wide)",
              {0.5, 200, false, "pixels"});
@@ -67,7 +70,8 @@ Action add_render(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--solver", opt->solver, "Variant used when there is no --plan")
         ->capture_default_str();
-    add_real(sub, "-t,--time-limit", opt->time_limit_s, "Time limit in seconds when solving", seconds_range())
+    add_real(sub, "-t,--time-limit", opt->time_limit_s, "Time limit in seconds when solving",
+             seconds_range())
         ->capture_default_str();
     return [opt, time] {
         refuse_to_overwrite_inputs({opt->output}, {opt->map, opt->scen, opt->plan});
@@ -92,8 +96,10 @@ Action add_render(CLI::App& app) {
             if (result.status == SolveStatus::kOptimal) {
                 plan = to_mapfv(result.plan, instance.grid);
             } else {
-                note = "no plan to draw (" + std::string(to_string(result.status)) + "), drew the instance only";
-                exit_code = result.status == SolveStatus::kInfeasible ? kExitInfeasible : kExitLimit;
+                note = "no plan to draw (" + std::string(to_string(result.status)) +
+                       "), drew the instance only";
+                exit_code =
+                    result.status == SolveStatus::kInfeasible ? kExitInfeasible : kExitLimit;
             }
         }
 
@@ -108,10 +114,10 @@ Action add_render(CLI::App& app) {
             if (report.soc)
                 title += ", SOC " + std::to_string(*report.soc) + ", makespan " +
                          std::to_string(*report.makespan);
-            summary = report.valid() ? "valid plan"
-                                     : std::to_string(report.violations.size()) +
-                                           " violation(s), highlighted; the first: " +
-                                           first_violation(report);
+            summary = report.valid()
+                          ? "valid plan"
+                          : std::to_string(report.violations.size()) +
+                                " violation(s), highlighted; the first: " + first_violation(report);
         }
         SvgOptions svg;
         svg.animate = opt->animate;

@@ -9,14 +9,14 @@
 
 #include <sys/stat.h>
 
-#include "ct/proof_log.hpp"
+#include "cbs/search.hpp"
 #include "cli/commands.hpp"
-#include "io/output_files.hpp"
 #include "cli/numbers.hpp"
 #include "cli/watchdog.hpp"
+#include "ct/proof_log.hpp"
 #include "io/input_error.hpp"
 #include "io/movingai.hpp"
-#include "cbs/search.hpp"
+#include "io/output_files.hpp"
 #include "io/plan_writers.hpp"
 
 namespace hocbs::cli {
@@ -63,7 +63,8 @@ void write_outputs(const SolveOptions& opt, const Result& result, const Instance
         write_file_atomically(opt.output, text);
     }
     if (!opt.paths.empty() && instance)
-        write_file_atomically(opt.paths, render(*plan_format_from_name(opt.format), result, *instance));
+        write_file_atomically(opt.paths,
+                              render(*plan_format_from_name(opt.format), result, *instance));
 }
 
 void print_summary(const Result& result, bool unsafe) {
@@ -74,7 +75,8 @@ void print_summary(const Result& result, bool unsafe) {
         std::cout << " lower_bound=" << result.lower_bound;
     if (!result.reason.empty()) std::cout << " (" << result.reason << ")";
     std::cout << " runtime=" << result.runtime_s << "s ct_expanded=" << result.stats.ct_expanded
-              << " ct_generated=" << result.stats.ct_generated << " ll_expanded=" << result.stats.ll_expanded;
+              << " ct_generated=" << result.stats.ct_generated
+              << " ll_expanded=" << result.stats.ll_expanded;
     if (unsafe) std::cout << " [UNSAFE reproduction: may lose solutions]";
     std::cout << '\n';
 }
@@ -82,12 +84,18 @@ void print_summary(const Result& result, bool unsafe) {
 // Sets the claim of an optimal, timeout or node_limit result's certificate; why there
 // is none otherwise.
 std::string claim_certificate(ProofLog& proof, const Result& result) {
-    if (result.proof_tree != ProofLog::kMainTree) return "the search stopped before its first CT node";
+    if (result.proof_tree != ProofLog::kMainTree)
+        return "the search stopped before its first CT node";
     switch (result.status) {
-        case SolveStatus::kOptimal: proof.claim_optimal(result.soc, result.plan); return "";
+        case SolveStatus::kOptimal:
+            proof.claim_optimal(result.soc, result.plan);
+            return "";
         case SolveStatus::kTimeout:
-        case SolveStatus::kNodeLimit: proof.claim_lower_bound(result.lower_bound); return "";
-        default: return std::string("a ") + to_string(result.status) + " result has none";
+        case SolveStatus::kNodeLimit:
+            proof.claim_lower_bound(result.lower_bound);
+            return "";
+        default:
+            return std::string("a ") + to_string(result.status) + " result has none";
     }
 }
 
@@ -97,15 +105,19 @@ void require_rereadable(const std::vector<std::string>& files, const std::string
     for (const std::string& f : files) {
         struct stat st {};
         if (::stat(f.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-            throw InputError(f, 0, option + " needs a regular file (its SHA-256 goes into the certificate)");
+            throw InputError(
+                f, 0, option + " needs a regular file (its SHA-256 goes into the certificate)");
     }
 }
 
 int exit_code(SolveStatus status) {
     switch (status) {
-        case SolveStatus::kOptimal: return kExitOk;
-        case SolveStatus::kInfeasible: return kExitInfeasible;
-        default: return kExitLimit;
+        case SolveStatus::kOptimal:
+            return kExitOk;
+        case SolveStatus::kInfeasible:
+            return kExitInfeasible;
+        default:
+            return kExitLimit;
     }
 }
 }  // namespace
@@ -115,14 +127,18 @@ Action add_solve(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("solve", "Solve an instance optimally");
     sub->add_option("-m,--map", opt->map, "MovingAI .map file")->required();
     sub->add_option("-a,--agents", opt->scen, "MovingAI .scen file")->required();
-    add_whole(sub, "-k,--num-agents", opt->k, "Number of agents (the first k rows)", agents_range())->required();
-    add_real(sub, "-t,--time-limit", opt->time_s, "Time limit in seconds, every phase included", seconds_range())
+    add_whole(sub, "-k,--num-agents", opt->k, "Number of agents (the first k rows)", agents_range())
+        ->required();
+    add_real(sub, "-t,--time-limit", opt->time_s, "Time limit in seconds, every phase included",
+             seconds_range())
         ->capture_default_str();
     sub->add_option("--solver", opt->solver, "Variant: " + variant_list())->capture_default_str();
-    add_whole(sub, "--seed", opt->seed, "Seed for tie-breaking among equal conflicts (0: none)", seed_range());
-    add_whole(sub, "--node-limit", opt->node_limit, "Limit on CT nodes expanded", node_limit_range());
-    add_whole(sub, "--memory-limit", opt->memory_mb, "Memory limit in MB (resident, the whole process)",
-              memory_mb_range())
+    add_whole(sub, "--seed", opt->seed, "Seed for tie-breaking among equal conflicts (0: none)",
+              seed_range());
+    add_whole(sub, "--node-limit", opt->node_limit, "Limit on CT nodes expanded",
+              node_limit_range());
+    add_whole(sub, "--memory-limit", opt->memory_mb,
+              "Memory limit in MB (resident, the whole process)", memory_mb_range())
         ->capture_default_str();
     sub->add_option("-o,--output", opt->output, "Write the result as JSON to this file");
     sub->add_option("--paths", opt->paths, "Write the plan to this file (see --format)");
@@ -140,15 +156,17 @@ Action add_solve(CLI::App& app) {
         std::string why;
         const std::optional<SolverConfig> config = config_from_name(opt->solver, &why);
         if (!config) {
-            std::cerr << "hocbs: unknown solver '" << opt->solver << "': " << why << " (the table: " << variant_list()
-                      << ")\n";
+            std::cerr << "hocbs: unknown solver '" << opt->solver << "': " << why
+                      << " (the table: " << variant_list() << ")\n";
             return kExitBadInput;
         }
-        refuse_to_overwrite_inputs({opt->output, opt->paths, opt->certificate}, {opt->map, opt->scen});
+        refuse_to_overwrite_inputs({opt->output, opt->paths, opt->certificate},
+                                   {opt->map, opt->scen});
         if (!opt->certificate.empty()) require_rereadable({opt->map, opt->scen}, "--certificate");
         // Room to write the result when memory runs out (address space, under ulimit -v).
         // Released on every way out, a read error's exception too.
-        std::unique_ptr<void, decltype(&std::free)> reserve(std::malloc(std::size_t{32} << 20), &std::free);
+        std::unique_ptr<void, decltype(&std::free)> reserve(std::malloc(std::size_t{32} << 20),
+                                                            &std::free);
         // Set once the instance is read, for the watchdog.
         std::shared_ptr<const Instance> published;
         std::mutex published_lock;
@@ -171,10 +189,11 @@ Action add_solve(CLI::App& app) {
                         std::lock_guard<std::mutex> lock(published_lock);
                         inst = published;
                     }
-                    const Result r = fallback_result(
-                        kind == LimitKind::kTime ? SolveStatus::kTimeout : SolveStatus::kMemoryLimit,
-                        std::string(kind == LimitKind::kTime ? "time" : "memory") +
-                            " limit passed its slack; stopped by the watchdog");
+                    const Result r =
+                        fallback_result(kind == LimitKind::kTime ? SolveStatus::kTimeout
+                                                                 : SolveStatus::kMemoryLimit,
+                                        std::string(kind == LimitKind::kTime ? "time" : "memory") +
+                                            " limit passed its slack; stopped by the watchdog");
                     write_outputs(*opt, r, inst.get());
                     if (!opt->quiet) print_summary(r, config->is_unsafe());
                 },
@@ -206,7 +225,8 @@ Action add_solve(CLI::App& app) {
             if (proof) no_certificate = claim_certificate(*proof, result);
         } catch (const std::bad_alloc&) {
             reserve.reset();
-            result = fallback_result(SolveStatus::kMemoryLimit, "out of memory (an allocation failed)");
+            result =
+                fallback_result(SolveStatus::kMemoryLimit, "out of memory (an allocation failed)");
             no_certificate = "a memory_limit result has none";
         }
         reserve.reset();
@@ -215,16 +235,18 @@ Action add_solve(CLI::App& app) {
             if (watchdog) lock = watchdog->claim_output();
             write_outputs(*opt, result, instance.get());
             if (proof && proof->has_claim())
-                write_file_atomically(opt->certificate, [&](const std::function<void(std::string_view)>& sink) {
-                    proof->write(sink, "hocbs 0.1.0 " + config->name());
-                });
+                write_file_atomically(opt->certificate,
+                                      [&](const std::function<void(std::string_view)>& sink) {
+                                          proof->write(sink, "hocbs 0.1.0 " + config->name());
+                                      });
         }
         if (!opt->quiet) print_summary(result, config->is_unsafe());
         if (proof && !opt->quiet) {
             if (!proof->has_claim())
                 std::cout << "no certificate: " << no_certificate << '\n';
             else
-                std::cout << "certificate: " << opt->certificate << " (" << proof->records() << " records)\n";
+                std::cout << "certificate: " << opt->certificate << " (" << proof->records()
+                          << " records)\n";
         }
         return exit_code(result.status);
     };

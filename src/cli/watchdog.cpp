@@ -14,9 +14,10 @@ Watchdog::Watchdog(const Budget& budget, Fallback fallback, int exit_code)
       hard_time_s_(budget.time_s() * 1.1 + 0.1),
       // 8 MB under the documented slack (x 1.1 + 64 MB): what can be allocated between
       // two readings, 2 ms apart.
-      hard_memory_bytes_(budget.memory_mb() > 0 ? static_cast<long long>(budget.memory_mb() * 1.1 * (1 << 20)) +
-                                                      (56LL << 20)
-                                                : 0),
+      hard_memory_bytes_(budget.memory_mb() > 0
+                             ? static_cast<long long>(budget.memory_mb() * 1.1 * (1 << 20)) +
+                                   (56LL << 20)
+                             : 0),
       thread_([this] { run(); }) {}
 
 Watchdog::~Watchdog() {
@@ -50,7 +51,8 @@ void Watchdog::run() {
             try {
                 fallback_(late ? LimitKind::kTime : LimitKind::kMemory);
             } catch (...) {
-                std::fputs("hocbs: the limit was reached and the result could not be written\n", stderr);
+                std::fputs("hocbs: the limit was reached and the result could not be written\n",
+                           stderr);
             }
         }
         std::fflush(stdout);

@@ -19,7 +19,7 @@
 namespace hocbs::cli {
 
 class Watchdog {
-public:
+  public:
     // Writes the outputs for a result cut short by `kind`; runs on the watchdog thread
     // while it holds the output lock.
     using Fallback = std::function<void(LimitKind kind)>;
@@ -39,7 +39,7 @@ public:
     double hard_time_s() const { return hard_time_s_; }
     long long hard_memory_bytes() const { return hard_memory_bytes_; }
 
-private:
+  private:
     void run();
 
     const Budget& budget_;

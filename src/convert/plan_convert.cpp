@@ -30,8 +30,8 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
-mapfv::Plan read_plan_text(std::string_view text, const std::string& file,
-                           mapfv::PlanFormat from, const PlanIoOptions& options) {
+mapfv::Plan read_plan_text(std::string_view text, const std::string& file, mapfv::PlanFormat from,
+                           const PlanIoOptions& options) {
     mapfv::ReadOptions read;
     read.format = from;
     read.flip_up_down = options.flip_up_down;
@@ -43,9 +43,11 @@ mapfv::Plan read_plan_text(std::string_view text, const std::string& file,
         plan = mapfv::parse_plan(text, file, read);
     } catch (const mapfv::InputError& e) {
         std::string message = e.message();
-        if (!options.instance && message.find("relative to the agents' starts") != std::string::npos)
-            message = "MAPF Tracker action strings are relative to the agents' starts: give the "
-                      "instance (-m MAP -a SCEN -k K)";
+        if (!options.instance &&
+            message.find("relative to the agents' starts") != std::string::npos)
+            message =
+                "MAPF Tracker action strings are relative to the agents' starts: give the "
+                "instance (-m MAP -a SCEN -k K)";
         throw InputError(e.file(), static_cast<int>(e.line()), message);
     }
     if (options.instance &&
@@ -56,8 +58,7 @@ mapfv::Plan read_plan_text(std::string_view text, const std::string& file,
                          unsolved ? "the plan has no paths (status " + *plan.status + ")"
                                   : "the plan has " + count(plan.paths.size(), "path") +
                                         " but the instance has " +
-                                        count(options.instance->num_agents(), "agent") +
-                                        " (-k)");
+                                        count(options.instance->num_agents(), "agent") + " (-k)");
     }
     return plan;
 }

@@ -30,8 +30,8 @@ struct PlanIoOptions {
 // Parses plan text in `from` (automatic: detected). Throws hocbs::InputError naming
 // `file` and the line: malformed content, Tracker input without an instance, a path
 // count different from the instance's agents.
-mapfv::Plan read_plan_text(std::string_view text, const std::string& file,
-                           mapfv::PlanFormat from, const PlanIoOptions& options = {});
+mapfv::Plan read_plan_text(std::string_view text, const std::string& file, mapfv::PlanFormat from,
+                           const PlanIoOptions& options = {});
 // read_file + read_plan_text.
 mapfv::Plan read_plan_file(const std::string& file, mapfv::PlanFormat from,
                            const PlanIoOptions& options = {});

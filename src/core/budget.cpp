@@ -16,7 +16,8 @@ const char* LimitReached::what() const noexcept {
 
 Budget::Budget(double time_s, long long memory_mb, Clock::time_point start)
     : start_(start),
-      deadline_(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_s))),
+      deadline_(start +
+                std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_s))),
       time_s_(time_s),
       memory_mb_(memory_mb),
       memory_bytes_(memory_mb > 0 ? memory_mb * (1LL << 20) : 0),
@@ -49,7 +50,8 @@ bool Budget::exhausted() {
 
 void Budget::raise_lower_bound(long long bound) {
     long long seen = lower_bound_.load(std::memory_order_relaxed);
-    while (bound > seen && !lower_bound_.compare_exchange_weak(seen, bound, std::memory_order_relaxed)) {
+    while (bound > seen &&
+           !lower_bound_.compare_exchange_weak(seen, bound, std::memory_order_relaxed)) {
     }
 }
 

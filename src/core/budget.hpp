@@ -17,17 +17,17 @@ enum class LimitKind : std::uint8_t { kTime, kMemory };
 
 // Thrown by Budget::poll(); caught where the search ends (never escapes solve()).
 class LimitReached : public std::exception {
-public:
+  public:
     explicit LimitReached(LimitKind kind) : kind_(kind) {}
     LimitKind kind() const { return kind_; }
     const char* what() const noexcept override;
 
-private:
+  private:
     LimitKind kind_;
 };
 
 class Budget {
-public:
+  public:
     using Clock = std::chrono::steady_clock;
 
     // time_s: seconds from `start`; memory_mb: resident memory of the process, in MB
@@ -46,7 +46,9 @@ public:
     // The same check, without throwing: whether a limit has been reached.
     bool exhausted();
 
-    double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+    double elapsed_s() const {
+        return std::chrono::duration<double>(Clock::now() - start_).count();
+    }
     double remaining_s() const { return time_s_ - elapsed_s(); }
     double time_s() const { return time_s_; }
     long long memory_mb() const { return memory_mb_; }
@@ -64,7 +66,7 @@ public:
     void raise_lower_bound(long long bound);
     long long lower_bound() const { return lower_bound_.load(std::memory_order_relaxed); }
 
-private:
+  private:
     Clock::time_point start_;
     Clock::time_point deadline_;
     double time_s_;

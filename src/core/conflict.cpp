@@ -7,22 +7,32 @@ namespace hocbs {
 
 const char* to_string(ConflictClass c) {
     switch (c) {
-        case ConflictClass::kUnknown: return "unknown";
-        case ConflictClass::kNonCardinal: return "non-cardinal";
-        case ConflictClass::kSemiCardinal: return "semi-cardinal";
-        case ConflictClass::kCardinal: return "cardinal";
-        case ConflictClass::kSemiHeadOn: return "semi-head-on";
-        case ConflictClass::kHeadOn: return "head-on";
+        case ConflictClass::kUnknown:
+            return "unknown";
+        case ConflictClass::kNonCardinal:
+            return "non-cardinal";
+        case ConflictClass::kSemiCardinal:
+            return "semi-cardinal";
+        case ConflictClass::kCardinal:
+            return "cardinal";
+        case ConflictClass::kSemiHeadOn:
+            return "semi-head-on";
+        case ConflictClass::kHeadOn:
+            return "head-on";
     }
     return "?";
 }
 
 const char* to_string(ConflictKind k) {
     switch (k) {
-        case ConflictKind::kStandard: return "standard";
-        case ConflictKind::kRectangle: return "rectangle";
-        case ConflictKind::kCorridor: return "corridor";
-        case ConflictKind::kTarget: return "target";
+        case ConflictKind::kStandard:
+            return "standard";
+        case ConflictKind::kRectangle:
+            return "rectangle";
+        case ConflictKind::kCorridor:
+            return "corridor";
+        case ConflictKind::kTarget:
+            return "target";
     }
     return "?";
 }

@@ -18,7 +18,7 @@ enum class ConflictClass : std::uint8_t {
     kUnknown,
     kNonCardinal,
     kSemiCardinal,
-    kCardinal,       // cardinal, and non-head-on when the head-on technique is on
+    kCardinal,  // cardinal, and non-head-on when the head-on technique is on
     kSemiHeadOn,
     kHeadOn,
 };
@@ -43,7 +43,7 @@ struct Conflict {
     int t = 0;
     ConflictClass cls = ConflictClass::kUnknown;
     ConflictKind kind = ConflictKind::kStandard;  // set by the classification
-    bool head_on_for_a1 = false;  // set by the head-on identification (Section 3.1)
+    bool head_on_for_a1 = false;                  // set by the head-on identification (Section 3.1)
     bool head_on_for_a2 = false;
 
     Cell vertex() const { return u; }

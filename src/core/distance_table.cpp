@@ -51,7 +51,9 @@ long long manhattan_lower_bound(const Instance& instance) {
 }
 
 PointDistances::PointDistances(const Grid& grid)
-    : grid_(grid), stamp_(static_cast<std::size_t>(grid.num_cells()), 0), g_(static_cast<std::size_t>(grid.num_cells()), 0) {}
+    : grid_(grid),
+      stamp_(static_cast<std::size_t>(grid.num_cells()), 0),
+      g_(static_cast<std::size_t>(grid.num_cells()), 0) {}
 
 int PointDistances::operator()(Cell from, Cell to) {
     if (!grid_.is_free(from) || !grid_.is_free(to)) return DistanceTable::kUnreachable;

@@ -12,7 +12,7 @@
 namespace hocbs {
 
 class DistanceTable {
-public:
+  public:
     static constexpr int kUnreachable = std::numeric_limits<int>::max() / 4;
 
     DistanceTable() = default;
@@ -34,7 +34,7 @@ public:
     // meaningless when some goal is unreachable.
     long long sum_of_distances() const;
 
-private:
+  private:
     std::vector<std::vector<int>> dist_;
     std::vector<int> start_dist_;
 };
@@ -48,12 +48,12 @@ long long manhattan_lower_bound(const Instance& instance);
 // 4-connected grid, so the first arrival is exact), with buffers kept across queries,
 // so memory stays O(cells) however many agents ask.
 class PointDistances {
-public:
+  public:
     explicit PointDistances(const Grid& grid);
     // Shortest number of moves from `from` to `to`; DistanceTable::kUnreachable if none.
     int operator()(Cell from, Cell to);
 
-private:
+  private:
     const Grid& grid_;
     std::vector<std::uint32_t> stamp_;  // == query_: g_ is valid for this query
     std::vector<int> g_;

@@ -19,7 +19,7 @@ struct Point {
 };
 
 class Grid {
-public:
+  public:
     Grid() = default;
     // Requires blocked.size() == width * height, width > 0, height > 0.
     Grid(int width, int height, std::vector<bool> blocked);
@@ -58,12 +58,12 @@ public:
         return width_ == other.width_ && height_ == other.height_ && blocked_ == other.blocked_;
     }
 
-private:
+  private:
     int width_ = 0;
     int height_ = 0;
     int num_free_ = 0;
     std::vector<bool> blocked_;
-    std::vector<Cell> neighbours_;           // 4 slots per cell
+    std::vector<Cell> neighbours_;  // 4 slots per cell
     std::vector<std::uint8_t> neighbour_count_;
 };
 

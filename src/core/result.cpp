@@ -5,11 +5,16 @@ namespace hocbs {
 
 const char* to_string(SolveStatus s) {
     switch (s) {
-        case SolveStatus::kOptimal: return "optimal";
-        case SolveStatus::kTimeout: return "timeout";
-        case SolveStatus::kNodeLimit: return "node_limit";
-        case SolveStatus::kMemoryLimit: return "memory_limit";
-        case SolveStatus::kInfeasible: return "infeasible";
+        case SolveStatus::kOptimal:
+            return "optimal";
+        case SolveStatus::kTimeout:
+            return "timeout";
+        case SolveStatus::kNodeLimit:
+            return "node_limit";
+        case SolveStatus::kMemoryLimit:
+            return "memory_limit";
+        case SolveStatus::kInfeasible:
+            return "infeasible";
     }
     return "?";
 }

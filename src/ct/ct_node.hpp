@@ -22,18 +22,18 @@ struct CTNode {
     int id = 0;
     int depth = 0;
     const CTNode* parent = nullptr;
-    std::vector<Constraint> constraints;                 // added at this node
-    std::vector<std::shared_ptr<const Path>> paths;      // one per agent
-    std::vector<MddPtr> mdds;                            // one per agent, null until built
-    std::vector<Conflict> conflicts;                     // of the current plan
-    bool classified = false;                             // conflicts[].cls are known
-    long long g = 0;                                     // sum of costs of the paths
-    int h = 0;                                           // admissible heuristic
-    long long f = 0;                                     // max(g + h, parent's f)
+    std::vector<Constraint> constraints;             // added at this node
+    std::vector<std::shared_ptr<const Path>> paths;  // one per agent
+    std::vector<MddPtr> mdds;                        // one per agent, null until built
+    std::vector<Conflict> conflicts;                 // of the current plan
+    bool classified = false;                         // conflicts[].cls are known
+    long long g = 0;                                 // sum of costs of the paths
+    int h = 0;                                       // admissible heuristic
+    long long f = 0;                                 // max(g + h, parent's f)
     bool h_computed = false;
-    int open_version = 0;                                // the open list's entries of it that count
-    const SplitRule* rule = nullptr;                     // the split rule that made it (null: the root)
-    std::shared_ptr<NodeProof> proof;                    // with proof logging only
+    int open_version = 0;              // the open list's entries of it that count
+    const SplitRule* rule = nullptr;   // the split rule that made it (null: the root)
+    std::shared_ptr<NodeProof> proof;  // with proof logging only
 
     const Path& path(int agent) const { return *paths[agent]; }
     // Releases what only an unexpanded node needs (children copied it already).

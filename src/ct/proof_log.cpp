@@ -36,11 +36,14 @@ void put_cell(std::string& out, const Grid& grid, Cell c) {
 
 // A time at or past kForever means "for ever": null.
 void put_time(std::string& out, int t) {
-    if (t >= kForever) out += "null";
-    else put(out, t);
+    if (t >= kForever)
+        out += "null";
+    else
+        put(out, t);
 }
 
-void put_constraint(std::string& out, const Constraint& c, const Grid& grid, const std::vector<int>& agents) {
+void put_constraint(std::string& out, const Constraint& c, const Grid& grid,
+                    const std::vector<int>& agents) {
     const int a = agents.at(static_cast<std::size_t>(c.agent));
     auto head = [&](const char* kind) {
         out += "[\"";
@@ -107,7 +110,8 @@ ProofLog::~ProofLog() {
 }
 
 void ProofLog::flush() {
-    if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), spill_) != buffer_.size())
+    if (!buffer_.empty() &&
+        std::fwrite(buffer_.data(), 1, buffer_.size(), spill_) != buffer_.size())
         throw std::runtime_error("proof log: cannot write the temporary file");
     buffer_.clear();
 }
@@ -141,8 +145,10 @@ void ProofLog::add_node(const ProofNode& n, const Grid& grid) {
         out += ",\"tree\":";
         put(out, tree);
         out += ",\"parent\":";
-        if (n.parent < 0) out += "null";
-        else put(out, n.parent);
+        if (n.parent < 0)
+            out += "null";
+        else
+            put(out, n.parent);
         out += ",\"add\":[";
         for (std::size_t i = 0; i < n.add->size(); ++i) {
             if (i) out += ',';
@@ -157,7 +163,8 @@ void ProofLog::add_node(const ProofNode& n, const Grid& grid) {
             out += ",\"h\":[";
             for (std::size_t k = 0; k < n.h->size(); ++k) {
                 const HeuristicEdge& e = (*n.h)[k];
-                const int i = agents.at(static_cast<std::size_t>(e.i)), j = agents.at(static_cast<std::size_t>(e.j));
+                const int i = agents.at(static_cast<std::size_t>(e.i)),
+                          j = agents.at(static_cast<std::size_t>(e.j));
                 if (k) out += ',';
                 out += '[';
                 put(out, std::min(i, j));
@@ -228,8 +235,8 @@ void ProofLog::claim_optimal(long long soc, const Plan& plan) {
     claim_ = json{{"kind", "optimal"}, {"soc", soc}, {"plan", std::move(paths)}}.dump();
 }
 
-void ProofLog::set_input_texts(const std::string& map_name, std::string_view map_text, const std::string& scen_name,
-                               std::string_view scen_text) {
+void ProofLog::set_input_texts(const std::string& map_name, std::string_view map_text,
+                               const std::string& scen_name, std::string_view scen_text) {
     map_name_ = map_name;
     map_sha_ = sha256_hex(map_text);
     scen_name_ = scen_name;
@@ -241,25 +248,31 @@ void ProofLog::claim_lower_bound(long long bound) {
 }
 
 void ProofLog::write(std::ostream& out, const std::string& solver) {
-    write([&](std::string_view piece) { out.write(piece.data(), static_cast<std::streamsize>(piece.size())); }, solver);
+    write(
+        [&](std::string_view piece) {
+            out.write(piece.data(), static_cast<std::streamsize>(piece.size()));
+        },
+        solver);
 }
 
 void ProofLog::write(const std::function<void(std::string_view)>& sink, const std::string& solver) {
     auto file = [](const std::string& path) {
         std::string name = path;
-        if (const auto slash = name.find_last_of('/'); slash != std::string::npos) name = name.substr(slash + 1);
+        if (const auto slash = name.find_last_of('/'); slash != std::string::npos)
+            name = name.substr(slash + 1);
         return json{{"file", name}, {"sha256", sha256_of_file(path)}};
     };
-    json header = {{"format", "hocbs-certificate"},
-                   {"version", 1},
-                   {"solver", solver},
-                   {"instance",
-                    {{"map", map_sha_.empty() ? file(instance_.map_file)
-                                              : json{{"file", map_name_}, {"sha256", map_sha_}}},
-                     {"scen", scen_sha_.empty() ? file(instance_.scen_file)
-                                                : json{{"file", scen_name_}, {"sha256", scen_sha_}}},
-                     {"k", instance_.num_agents()},
-                     {"blocked", blocked_}}}};
+    json header = {
+        {"format", "hocbs-certificate"},
+        {"version", 1},
+        {"solver", solver},
+        {"instance",
+         {{"map", map_sha_.empty() ? file(instance_.map_file)
+                                   : json{{"file", map_name_}, {"sha256", map_sha_}}},
+          {"scen", scen_sha_.empty() ? file(instance_.scen_file)
+                                     : json{{"file", scen_name_}, {"sha256", scen_sha_}}},
+          {"k", instance_.num_agents()},
+          {"blocked", blocked_}}}};
     header["claim"] = json::parse(claim_.empty() ? std::string("{}") : claim_);
     sink(header.dump() + "\n");
     // The records, from the spill file (read back through a second handle on it).
@@ -291,7 +304,7 @@ constexpr std::array<std::uint32_t, 64> kRound = {
     0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
 class Sha256 {
-public:
+  public:
     void update(std::string_view data) {
         for (const char c : data) {
             block_[fill_++] = static_cast<unsigned char>(c);
@@ -319,7 +332,7 @@ public:
         return out;
     }
 
-private:
+  private:
     static std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
     void compress() {
         std::uint32_t w[64];
@@ -331,10 +344,13 @@ private:
             const std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
             w[i] = w[i - 16] + s0 + w[i - 7] + s1;
         }
-        std::uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6], h = h_[7];
+        std::uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6],
+                      h = h_[7];
         for (int i = 0; i < 64; ++i) {
-            const std::uint32_t t1 = h + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + kRound[i] + w[i];
-            const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+            const std::uint32_t t1 = h + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) +
+                                     ((e & f) ^ (~e & g)) + kRound[i] + w[i];
+            const std::uint32_t t2 =
+                (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
             h = g;
             g = f;
             f = e;
@@ -344,7 +360,8 @@ private:
             b = a;
             a = t1 + t2;
         }
-        h_[0] += a, h_[1] += b, h_[2] += c, h_[3] += d, h_[4] += e, h_[5] += f, h_[6] += g, h_[7] += h;
+        h_[0] += a, h_[1] += b, h_[2] += c, h_[3] += d, h_[4] += e, h_[5] += f, h_[6] += g,
+            h_[7] += h;
     }
     std::array<std::uint32_t, 8> h_ = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
                                        0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};

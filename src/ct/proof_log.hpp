@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "ct/split.hpp"
 #include "core/instance.hpp"
+#include "ct/split.hpp"
 #include "low_level/constraint.hpp"
 
 namespace hocbs {
@@ -40,18 +40,18 @@ struct NodeProof {
 
 // A node of one tree, as the certificate sees it (views of the search's data).
 struct ProofNode {
-    int id = -1;                                  // unique in the certificate
-    int parent = -1;                              // -1: the tree's root
+    int id = -1;                                   // unique in the certificate
+    int parent = -1;                               // -1: the tree's root
     const std::vector<Constraint>* add = nullptr;  // constraints added at this node
-    long long bound = -1;                         // claimed lower bound; -1: none given
+    long long bound = -1;                          // claimed lower bound; -1: none given
     const std::vector<HeuristicEdge>* h = nullptr;
-    const SplitRule* rule = nullptr;              // expanded: rule, witness and children
+    const SplitRule* rule = nullptr;  // expanded: rule, witness and children
     const SplitWitness* witness = nullptr;
-    const std::vector<int>* children = nullptr;   // node ids, in the rule's order
+    const std::vector<int>* children = nullptr;  // node ids, in the rule's order
 };
 
 class ProofLog {
-public:
+  public:
     // The instance the certificate is for, with the files it was read from (their
     // digests go into the header) and the blocked map characters.
     ProofLog(const Instance& instance, std::string blocked);
@@ -71,8 +71,8 @@ public:
     // For an instance built in memory (tests, audits): the names and the bytes its map
     // and scenario would have as files (by default the files named by the instance
     // are read for their digests).
-    void set_input_texts(const std::string& map_name, std::string_view map_text, const std::string& scen_name,
-                         std::string_view scen_text);
+    void set_input_texts(const std::string& map_name, std::string_view map_text,
+                         const std::string& scen_name, std::string_view scen_text);
 
     // The header's claim: an optimal plan of this SOC, or a lower bound.
     void claim_optimal(long long soc, const Plan& plan);
@@ -90,20 +90,20 @@ public:
     ProofLog& operator=(const ProofLog&) = delete;
     ~ProofLog();
 
-private:
+  private:
     void flush();
 
     const Instance& instance_;
     std::string blocked_;
     int next_tree_ = 1;
     int next_node_ = 0;
-    std::string claim_;             // the header's "claim" object, as JSON text
+    std::string claim_;  // the header's "claim" object, as JSON text
     // Names and digests of the inputs, when set_input_texts gave them.
     std::string map_name_, map_sha_, scen_name_, scen_sha_;
     std::vector<int> tree_agents_;  // of the tree being added
     int tree_ = -1;
-    std::string buffer_;            // records not yet in the spill file
-    std::FILE* spill_ = nullptr;    // the records, one per line (a temporary file)
+    std::string buffer_;          // records not yet in the spill file
+    std::FILE* spill_ = nullptr;  // the records, one per line (a temporary file)
     std::size_t records_ = 0;
 };
 

@@ -17,7 +17,8 @@ SearchContext::SearchContext(const Instance& instance, const DistanceTable& dist
       config_(config),
       limits_(limits),
       stats_(stats),
-      budget_(limits.budget ? limits.budget : &own_budget_.emplace(limits.time_s, limits.memory_mb)),
+      budget_(limits.budget ? limits.budget
+                            : &own_budget_.emplace(limits.time_s, limits.memory_mb)),
       start_(std::chrono::steady_clock::now()),
       avoid_(instance.grid.num_cells()) {}
 
@@ -27,8 +28,9 @@ double SearchContext::elapsed_s() const {
 
 int SearchContext::distance_without_move(Cell from, Cell to, Cell skip_from) {
     const auto n = static_cast<std::uint64_t>(grid().num_cells()) + 1;
-    const std::uint64_t key = (static_cast<std::uint64_t>(from) * n + static_cast<std::uint64_t>(to)) * n +
-                              static_cast<std::uint64_t>(skip_from + 1);
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(from) * n + static_cast<std::uint64_t>(to)) * n +
+        static_cast<std::uint64_t>(skip_from + 1);
     if (auto it = distance_memo_.find(key); it != distance_memo_.end()) return it->second;
     budget().check();
     const int d = bfs_distance_without_move(grid(), from, to, skip_from);
@@ -47,7 +49,8 @@ const std::vector<int>& SearchContext::distances_from_start(int agent) {
 }
 
 std::size_t SearchContext::per_cell_cache_entries() const {
-    return std::max<std::size_t>(8, (std::size_t{4} << 20) / static_cast<std::size_t>(grid().num_cells()));
+    return std::max<std::size_t>(
+        8, (std::size_t{4} << 20) / static_cast<std::size_t>(grid().num_cells()));
 }
 
 const std::vector<int>& SearchContext::distances_to(Cell target) {
@@ -66,14 +69,16 @@ int SearchContext::earliest_arrival(const CTNode& node, int agent, Cell target, 
     // The same agent, constraints and question recur at many nodes (a conflict is
     // classified again in every descendant that still has it).
     std::string key = constraint_signature(node, agent);
-    for (int x : {agent, target, skip_from}) key.append(reinterpret_cast<const char*>(&x), sizeof x);
+    for (int x : {agent, target, skip_from})
+        key.append(reinterpret_cast<const char*>(&x), sizeof x);
     if (auto it = arrival_cache_.find(key); it != arrival_cache_.end()) return it->second;
     budget().poll();
     const ConstraintTable table = table_for(node, agent);
     // A thousand states at most: past that, the plain distance (also a lower bound).
     constexpr long long kMaxExpansions = 1024;
-    const int constrained = hocbs::earliest_arrival(grid(), instance_.starts[agent], target, skip_from, table,
-                                                    distances_to(target), kMaxExpansions, plain);
+    const int constrained =
+        hocbs::earliest_arrival(grid(), instance_.starts[agent], target, skip_from, table,
+                                distances_to(target), kMaxExpansions, plain);
     const int result = std::max(plain, constrained);
     if (arrival_cache_.size() >= (1u << 20)) arrival_cache_.clear();
     arrival_cache_.emplace(std::move(key), result);
@@ -97,7 +102,8 @@ std::vector<Constraint> SearchContext::constraints_of(const CTNode& node, int ag
     std::vector<Constraint> out;
     for (const CTNode* n = &node; n != nullptr; n = n->parent) {
         for (const Constraint& c : n->constraints) {
-            if (const std::optional<Constraint> mine = constraint_for(c, agent)) out.push_back(*mine);
+            if (const std::optional<Constraint> mine = constraint_for(c, agent))
+                out.push_back(*mine);
         }
     }
     return out;
@@ -136,8 +142,9 @@ std::optional<Path> SearchContext::plan(const CTNode& node, int agent,
     return low_level(node, agent, extra, min_cost, kForever, true);
 }
 
-bool SearchContext::has_path_within(const CTNode& node, int agent, const std::vector<Constraint>& extra,
-                                    int min_cost, int max_cost) {
+bool SearchContext::has_path_within(const CTNode& node, int agent,
+                                    const std::vector<Constraint>& extra, int min_cost,
+                                    int max_cost) {
     // The same question recurs at many CT nodes (a conflict and the agents' constraints
     // are inherited): memoised by agent, constraints, extra constraints and bounds.
     std::string key = constraint_signature(node, agent);
@@ -159,8 +166,9 @@ bool SearchContext::has_path_within(const CTNode& node, int agent, const std::ve
     return found;
 }
 
-std::optional<Path> SearchContext::low_level(const CTNode& node, int agent, const std::vector<Constraint>& extra,
-                                             int min_cost, int max_cost, bool avoid) {
+std::optional<Path> SearchContext::low_level(const CTNode& node, int agent,
+                                             const std::vector<Constraint>& extra, int min_cost,
+                                             int max_cost, bool avoid) {
     PhaseTimer timer(stats_.time_low_level_s);
     budget().check();  // a low-level call is long enough for a clock reading
     const ConstraintTable table = table_for(node, agent, extra);
@@ -225,7 +233,8 @@ const Mdd& SearchContext::mdd(CTNode& node, int agent) {
         const SearchCaches* shared = limits_.caches;
         auto found = cache.mdds.find(key);
         if (found == cache.mdds.end() && shared) {
-            if (auto it = shared->mdds.find(key); it != shared->mdds.end()) found = cache.mdds.emplace(key, it->second).first;
+            if (auto it = shared->mdds.find(key); it != shared->mdds.end())
+                found = cache.mdds.emplace(key, it->second).first;
         }
         if (found != cache.mdds.end()) {
             node.mdds[agent] = found->second;
@@ -251,7 +260,8 @@ const Mdd& SearchContext::mdd(CTNode& node, int agent) {
 }
 
 void SearchContext::update_conflicts(CTNode& node, const std::vector<Conflict>& parent_conflicts,
-                                     const std::vector<int>& replanned, const std::vector<char>& same_inputs) {
+                                     const std::vector<int>& replanned,
+                                     const std::vector<char>& same_inputs) {
     PhaseTimer timer(stats_.time_conflicts_s);
     std::vector<char> changed(num_agents(), 0);
     for (int a : replanned) changed[a] = 1;

@@ -11,13 +11,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/distance_table.hpp"
+#include "core/instance.hpp"
+#include "core/stats.hpp"
 #include "ct/ct_node.hpp"
 #include "ct/limits.hpp"
 #include "ct/solver_config.hpp"
-#include "core/instance.hpp"
-#include "core/stats.hpp"
 #include "ct/split.hpp"
-#include "core/distance_table.hpp"
 #include "low_level/conflict_avoidance.hpp"
 #include "low_level/space_time_astar.hpp"
 
@@ -35,7 +35,7 @@ struct SearchCaches {
 };
 
 class SearchContext {
-public:
+  public:
     SearchContext(const Instance& instance, const DistanceTable& distances,
                   const SolverConfig& config, const Limits& limits, Stats& stats);
 
@@ -61,8 +61,8 @@ public:
     bool has_constraints(const CTNode& node, int agent) const;
     // An optimal path for `agent` under `node`'s constraints plus `extra`, ties broken
     // toward fewer conflicts with the other paths of `node`.
-    std::optional<Path> plan(const CTNode& node, int agent, const std::vector<Constraint>& extra = {},
-                             int min_cost = 0);
+    std::optional<Path> plan(const CTNode& node, int agent,
+                             const std::vector<Constraint>& extra = {}, int min_cost = 0);
     // Whether `agent` has a path under `node`'s constraints plus `extra` of cost at most
     // max_cost (min_cost: a known lower bound). A bounded search without the
     // avoidance table: only the cost is asked for.
@@ -78,7 +78,8 @@ public:
     // for both agents: classification is a function of the conflict and the two agents'
     // paths and constraints, so it is the parent's (classify() skips such conflicts).
     void update_conflicts(CTNode& node, const std::vector<Conflict>& parent_conflicts,
-                          const std::vector<int>& replanned, const std::vector<char>& same_inputs = {});
+                          const std::vector<int>& replanned,
+                          const std::vector<char>& same_inputs = {});
     // A root node: every agent planned (in index order, each avoiding the ones before
     // it) under `constraints`, conflicts detected; null if some agent has no path.
     std::unique_ptr<CTNode> make_root(const std::vector<Constraint>& constraints);
@@ -103,13 +104,14 @@ public:
     // sub-searches on the same grid) or this search's own.
     SearchCaches& caches() { return limits_.caches ? *limits_.caches : own_caches_; }
 
-private:
+  private:
     // Entries a cache of one int per grid cell may hold (about 4 million cells in all).
     std::size_t per_cell_cache_entries() const;
     // plan() and has_path_within(): the low-level search, with or without the
     // avoidance table of the node's other paths.
-    std::optional<Path> low_level(const CTNode& node, int agent, const std::vector<Constraint>& extra,
-                                  int min_cost, int max_cost, bool avoid);
+    std::optional<Path> low_level(const CTNode& node, int agent,
+                                  const std::vector<Constraint>& extra, int min_cost, int max_cost,
+                                  bool avoid);
 
     const Instance& instance_;
     const DistanceTable& distances_;
@@ -120,20 +122,20 @@ private:
     Budget* budget_;
     std::chrono::steady_clock::time_point start_;
     std::unordered_map<std::uint64_t, int> distance_memo_;
-    std::vector<std::vector<int>> from_start_;  // per agent, empty until asked for
+    std::vector<std::vector<int>> from_start_;              // per agent, empty until asked for
     std::unordered_map<Cell, std::vector<int>> to_target_;  // see distances_to()
     std::unordered_map<std::string, int> arrival_cache_;    // see earliest_arrival()
     std::unordered_map<std::string, bool> bounded_cache_;   // see has_path_within()
-    std::size_t bounded_cache_bytes_ = 0;                     // of its keys
+    std::size_t bounded_cache_bytes_ = 0;                   // of its keys
     SearchCaches own_caches_;
-    ConflictAvoidanceTable avoid_;  // of the paths in avoid_paths_
-    std::vector<std::shared_ptr<const Path>> avoid_paths_;    // per agent, null if absent
+    ConflictAvoidanceTable avoid_;                          // of the paths in avoid_paths_
+    std::vector<std::shared_ptr<const Path>> avoid_paths_;  // per agent, null if absent
     static inline const std::shared_ptr<const Path> kNoPath{};
 };
 
 // Scoped accumulation of wall time into a Stats field.
 class PhaseTimer {
-public:
+  public:
     explicit PhaseTimer(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
     ~PhaseTimer() {
         sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -141,7 +143,7 @@ public:
     PhaseTimer(const PhaseTimer&) = delete;
     PhaseTimer& operator=(const PhaseTimer&) = delete;
 
-private:
+  private:
     double& sink_;
     std::chrono::steady_clock::time_point start_;
 };

@@ -9,10 +9,18 @@ namespace hocbs {
 std::string SolverConfig::name() const {
     std::string base;
     switch (heuristic) {
-        case Heuristic::kNone: base = prioritize_conflicts ? "ICBS" : "CBS"; break;
-        case Heuristic::kCG: base = "CG"; break;
-        case Heuristic::kDG: base = "DG"; break;
-        case Heuristic::kWDG: base = "WDG"; break;
+        case Heuristic::kNone:
+            base = prioritize_conflicts ? "ICBS" : "CBS";
+            break;
+        case Heuristic::kCG:
+            base = "CG";
+            break;
+        case Heuristic::kDG:
+            base = "DG";
+            break;
+        case Heuristic::kWDG:
+            base = "WDG";
+            break;
     }
     std::string suffix;
     if (head_on) suffix += 'h';
@@ -22,7 +30,8 @@ std::string SolverConfig::name() const {
     std::string out = suffix.empty() ? base : base + "+" + suffix;
     if (bypass != prioritize_conflicts) out += bypass ? "!bp" : "!no-bp";
     if (!interleaved_open) out += "!one-order";
-    if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded) out += "!rect-late";
+    if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded)
+        out += "!rect-late";
     if (rectangle && rectangle_cardinal_only) out += "!rect-cardinal";
     if (!count_conflict_pairs) out += "!count-conflicts";
     if (corridor && !pseudo_corridor) out += "!no-pseudo";
@@ -32,11 +41,20 @@ std::string SolverConfig::name() const {
     if (heuristic == Heuristic::kWDG && wdg_pair_node_limit != SolverConfig{}.wdg_pair_node_limit)
         out += "!pair-nodes=" + std::to_string(wdg_pair_node_limit);
     switch (unsafe) {
-        case UnsafeSplit::kNone: break;
-        case UnsafeSplit::kHeadOnVertexAsPrinted: out += "!unsafe:lemma4-as-printed"; break;
-        case UnsafeSplit::kVertexWithoutAdditionalNodes: out += "!unsafe:no-additional-nodes"; break;
-        case UnsafeSplit::kDroppedConstraint: out += "!unsafe:dropped-constraint"; break;
-        case UnsafeSplit::kRectangleUnguarded: out += "!unsafe:rectangle-unguarded"; break;
+        case UnsafeSplit::kNone:
+            break;
+        case UnsafeSplit::kHeadOnVertexAsPrinted:
+            out += "!unsafe:lemma4-as-printed";
+            break;
+        case UnsafeSplit::kVertexWithoutAdditionalNodes:
+            out += "!unsafe:no-additional-nodes";
+            break;
+        case UnsafeSplit::kDroppedConstraint:
+            out += "!unsafe:dropped-constraint";
+            break;
+        case UnsafeSplit::kRectangleUnguarded:
+            out += "!unsafe:rectangle-unguarded";
+            break;
     }
     return out;
 }
@@ -62,7 +80,9 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
         config.prioritize_conflicts = true;
     } else if (base == "CG" || base == "DG" || base == "WDG") {
         config.prioritize_conflicts = true;
-        config.heuristic = base == "CG" ? Heuristic::kCG : base == "DG" ? Heuristic::kDG : Heuristic::kWDG;
+        config.heuristic = base == "CG"   ? Heuristic::kCG
+                           : base == "DG" ? Heuristic::kDG
+                                          : Heuristic::kWDG;
     } else {
         return reject("the base '" + std::string(base) + "' is none of CBS, ICBS, CG, DG, WDG");
     }
@@ -75,24 +95,31 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
                          : c == 'c' ? &config.corridor
                          : c == 't' ? &config.target
                                     : nullptr;
-            if (!flag) return reject("the suffix letter '" + std::string(1, c) + "' is none of h, r, c, t");
-            if (*flag) return reject("the suffix letter '" + std::string(1, c) + "' is given twice");
+            if (!flag)
+                return reject("the suffix letter '" + std::string(1, c) +
+                              "' is none of h, r, c, t");
+            if (*flag)
+                return reject("the suffix letter '" + std::string(1, c) + "' is given twice");
             *flag = true;
         }
         // The reasoning modules need the MDD classification of ICBS.
         if (!config.prioritize_conflicts)
-            return reject("CBS has no conflict classification for '+" + std::string(suffix) + "' (use ICBS+" +
-                          std::string(suffix) + ")");
+            return reject("CBS has no conflict classification for '+" + std::string(suffix) +
+                          "' (use ICBS+" + std::string(suffix) + ")");
     }
     config.bypass = config.prioritize_conflicts;
     config.reasoning_first = config.head_on && (config.corridor || config.target);
     for (std::string_view tag : tags) {
-        auto needs = [&](const char* what) { return reject("the tag '!" + std::string(tag) + "' needs " + what); };
+        auto needs = [&](const char* what) {
+            return reject("the tag '!" + std::string(tag) + "' needs " + what);
+        };
         if (tag == "no-bp") {
-            if (!config.prioritize_conflicts) return needs("a base with bypass (ICBS, CG, DG, WDG)");
+            if (!config.prioritize_conflicts)
+                return needs("a base with bypass (ICBS, CG, DG, WDG)");
             config.bypass = false;
         } else if (tag == "bp") {
-            if (config.prioritize_conflicts) return needs("CBS (the other bases have bypass already)");
+            if (config.prioritize_conflicts)
+                return needs("CBS (the other bases have bypass already)");
             config.bypass = true;
         } else if (tag == "one-order") {
             config.interleaved_open = false;
@@ -118,7 +145,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
             int n = 0;
             const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
             if (ec != std::errc() || end != digits.data() + digits.size() || n < 1)
-                return reject("the tag '!" + std::string(tag) + "' needs a whole number of nodes from 1");
+                return reject("the tag '!" + std::string(tag) +
+                              "' needs a whole number of nodes from 1");
             config.wdg_pair_node_limit = n;
         } else if (tag == "full-id") {
             if (!config.head_on) return needs("+h");
@@ -137,7 +165,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
             config.unsafe = UnsafeSplit::kDroppedConstraint;
         } else {
             return reject("unknown tag '!" + std::string(tag) +
-                          "' (tags: !no-bp, !bp, !one-order, !rect-late, !rect-cardinal, !count-conflicts, !headon-first, "
+                          "' (tags: !no-bp, !bp, !one-order, !rect-late, !rect-cardinal, "
+                          "!count-conflicts, !headon-first, "
                           "!no-pseudo, !no-feasibility, !pair-nodes=N, !full-id, !unsafe:...)");
         }
     }
@@ -146,8 +175,9 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
 
 const std::vector<std::string>& variant_names() {
     static const std::vector<std::string> names = {
-        "CBS",  "ICBS", "ICBS+h", "ICBS+r", "ICBS+c", "ICBS+t", "CG",     "CG+h",    "CG+r",   "CG+hr",
-        "DG",   "DG+h", "WDG",    "WDG+h",  "WDG+r",  "WDG+c",  "WDG+t",  "WDG+hr",  "WDG+rct", "WDG+hrct"};
+        "CBS",   "ICBS",  "ICBS+h", "ICBS+r", "ICBS+c",  "ICBS+t",  "CG",
+        "CG+h",  "CG+r",  "CG+hr",  "DG",     "DG+h",    "WDG",     "WDG+h",
+        "WDG+r", "WDG+c", "WDG+t",  "WDG+hr", "WDG+rct", "WDG+hrct"};
     return names;
 }
 

@@ -21,10 +21,10 @@ enum class HeadOnIdentification : std::uint8_t { kAccelerated, kFull };
 // unsafe in every output; the property tests use them to show the checks have teeth.
 enum class UnsafeSplit : std::uint8_t {
     kNone,
-    kHeadOnVertexAsPrinted,           // Lemma 4's C_3 exactly as printed (v_post)
-    kVertexWithoutAdditionalNodes,    // the paper's last sentence: no N_i2 / N_j2
-    kDroppedConstraint,               // a deliberately broken CBS split (test only)
-    kRectangleUnguarded,              // rectangle split {B_1} | {B_2} at entrances after t = 0
+    kHeadOnVertexAsPrinted,         // Lemma 4's C_3 exactly as printed (v_post)
+    kVertexWithoutAdditionalNodes,  // the paper's last sentence: no N_i2 / N_j2
+    kDroppedConstraint,             // a deliberately broken CBS split (test only)
+    kRectangleUnguarded,            // rectangle split {B_1} | {B_2} at entrances after t = 0
 };
 
 struct SolverConfig {

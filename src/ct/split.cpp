@@ -9,20 +9,28 @@ namespace {
 
 Cell resolve(CellSymbol s, const SplitBinding& b) {
     switch (s) {
-        case CellSymbol::kU: return b.u;
-        case CellSymbol::kV: return b.v;
-        case CellSymbol::kVPre: return b.v_pre;
-        case CellSymbol::kVPost: return b.v_post;
+        case CellSymbol::kU:
+            return b.u;
+        case CellSymbol::kV:
+            return b.v;
+        case CellSymbol::kVPre:
+            return b.v_pre;
+        case CellSymbol::kVPost:
+            return b.v_post;
     }
     return kNoCell;
 }
 
 const char* symbol_name(CellSymbol s) {
     switch (s) {
-        case CellSymbol::kU: return "u";
-        case CellSymbol::kV: return "v";
-        case CellSymbol::kVPre: return "v_pre";
-        case CellSymbol::kVPost: return "v_post";
+        case CellSymbol::kU:
+            return "u";
+        case CellSymbol::kV:
+            return "v";
+        case CellSymbol::kVPre:
+            return "v_pre";
+        case CellSymbol::kVPost:
+            return "v_post";
     }
     return "?";
 }
@@ -41,7 +49,8 @@ std::vector<std::vector<Constraint>> instantiate(const SplitRule& rule, const Sp
                 constraints.push_back(Constraint::vertex(agent, resolve(p.at, b), t));
             } else {
                 assert(p.kind == ConstraintKind::kEdge);
-                constraints.push_back(Constraint::edge(agent, resolve(p.at, b), resolve(p.to, b), t));
+                constraints.push_back(
+                    Constraint::edge(agent, resolve(p.at, b), resolve(p.to, b), t));
             }
         }
         children.push_back(std::move(constraints));
@@ -77,7 +86,9 @@ using C = CellSymbol;
 
 const SplitRule& cbs_vertex_rule() {
     static const SplitRule rule{
-        "cbs_vertex", RuleConflict::kVertex, "CBS (Sharon et al. 2015)",
+        "cbs_vertex",
+        RuleConflict::kVertex,
+        "CBS (Sharon et al. 2015)",
         {"cbs_vertex_split_complete", "cbs_vertex_split_excludes"},
         true,
         {{{K::kVertex, A::kAi, C::kV, C::kV, 0}}, {{K::kVertex, A::kAj, C::kV, C::kV, 0}}},
@@ -87,8 +98,11 @@ const SplitRule& cbs_vertex_rule() {
 
 const SplitRule& cbs_edge_rule() {
     static const SplitRule rule{
-        "cbs_edge", RuleConflict::kEdge, "CBS (Sharon et al. 2015)",
-        {"cbs_edge_split_complete", "cbs_edge_split_excludes"}, true,
+        "cbs_edge",
+        RuleConflict::kEdge,
+        "CBS (Sharon et al. 2015)",
+        {"cbs_edge_split_complete", "cbs_edge_split_excludes"},
+        true,
         {{{K::kEdge, A::kAi, C::kU, C::kV, 0}}, {{K::kEdge, A::kAj, C::kV, C::kU, 0}}},
         true};
     return rule;
@@ -119,7 +133,8 @@ SplitWitness witness_of(const SplitRule& rule, const SplitBinding& b) {
     bool pre = false;
     for (const auto& child : rule.children)
         for (const ConstraintPattern& p : child)
-            for (CellSymbol s : {p.at, p.to}) pre = pre || s == CellSymbol::kVPre || s == CellSymbol::kVPost;
+            for (CellSymbol s : {p.at, p.to})
+                pre = pre || s == CellSymbol::kVPre || s == CellSymbol::kVPost;
     if (rule.conflict == RuleConflict::kEdge) {
         w.cells.push_back({"u", b.u});
     } else if (pre) {

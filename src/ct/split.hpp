@@ -40,11 +40,11 @@ enum class RuleConflict : std::uint8_t { kVertex, kEdge };
 // Pattern rules (children over the conflict's symbols) carry their children here;
 // the reasoning rules (target, corridor, rectangle) build theirs in their modules.
 struct SplitRule {
-    std::string name;        // e.g. "head_on_vertex"
-    RuleConflict conflict;   // the kind of conflict it splits
-    std::string source;      // where it comes from, e.g. "Lemma 4 (corrected), Section 4 text"
+    std::string name;       // e.g. "head_on_vertex"
+    RuleConflict conflict;  // the kind of conflict it splits
+    std::string source;     // where it comes from, e.g. "Lemma 4 (corrected), Section 4 text"
     std::vector<std::string> theorems;  // in proofs/
-    bool safe = true;        // false for reproductions that are known to lose solutions
+    bool safe = true;                   // false for reproductions that are known to lose solutions
     std::vector<std::vector<ConstraintPattern>> children;
     bool certified = false;  // mapf-certify checks it
 };

@@ -20,15 +20,14 @@ void require(bool ok, const std::string& message) {
 }
 
 void check_side(const char* gen, const char* name, int value, int min = 1) {
-    require(value >= min && value <= kMaxSide, std::string(gen) + ": " + name + " must be in [" +
-                                                   std::to_string(min) + ", " +
-                                                   std::to_string(kMaxSide) + "], got " +
-                                                   std::to_string(value));
+    require(value >= min && value <= kMaxSide,
+            std::string(gen) + ": " + name + " must be in [" + std::to_string(min) + ", " +
+                std::to_string(kMaxSide) + "], got " + std::to_string(value));
 }
 
 void check_agents(const char* gen, int agents) {
-    require(agents >= 1, std::string(gen) + ": agents must be at least 1, got " +
-                             std::to_string(agents));
+    require(agents >= 1,
+            std::string(gen) + ": agents must be at least 1, got " + std::to_string(agents));
 }
 
 // Draws `count` distinct cells from `pool` (distinct values), each different from
@@ -119,7 +118,8 @@ Instance generate_random(const RandomGridParams& p, std::uint64_t seed) {
     for (int c = 0; c < n; ++c) cells[static_cast<std::size_t>(c)] = c;
     rng.shuffle(cells);
     std::vector<bool> blocked(static_cast<std::size_t>(n), false);
-    for (std::size_t i = 0; i < blocked_count; ++i) blocked[static_cast<std::size_t>(cells[i])] = true;
+    for (std::size_t i = 0; i < blocked_count; ++i)
+        blocked[static_cast<std::size_t>(cells[i])] = true;
     Instance inst;
     inst.grid = Grid(p.width, p.height, std::move(blocked));
     place_agents(inst, rng, largest_component(inst.grid), p.agents, "random",
@@ -150,9 +150,9 @@ Instance generate_warehouse(const WarehouseParams& p, std::uint64_t seed) {
     const long long w = 2LL * p.side_columns + 1LL * p.shelf_columns * p.shelf_length +
                         1LL * (p.shelf_columns - 1) * p.aisle;
     const long long h = p.aisle + 1LL * p.shelf_rows * (p.shelf_depth + p.aisle);
-    require(w <= kMaxSide && h <= kMaxSide,
-            "warehouse: the layout is " + std::to_string(w) + "x" + std::to_string(h) +
-                ", larger than " + std::to_string(kMaxSide) + " on a side");
+    require(w <= kMaxSide && h <= kMaxSide, "warehouse: the layout is " + std::to_string(w) + "x" +
+                                                std::to_string(h) + ", larger than " +
+                                                std::to_string(kMaxSide) + " on a side");
     const int width = static_cast<int>(w);
     const int height = static_cast<int>(h);
     std::vector<bool> blocked(static_cast<std::size_t>(width) * height, false);
@@ -174,9 +174,9 @@ Instance generate_warehouse(const WarehouseParams& p, std::uint64_t seed) {
         for (int x = width - p.side_columns; x < width; ++x) right.push_back(inst.grid.cell(x, y));
     }
     const auto capacity = static_cast<int>(left.size());
-    require(p.agents <= 2 * capacity,
-            "warehouse: " + std::to_string(p.agents) + " agents do not fit: the side columns hold " +
-                std::to_string(capacity) + " starts on each side");
+    require(p.agents <= 2 * capacity, "warehouse: " + std::to_string(p.agents) +
+                                          " agents do not fit: the side columns hold " +
+                                          std::to_string(capacity) + " starts on each side");
     Rng rng(seed);
     // Direction per agent (true: left to right); a full side forces the other direction.
     std::vector<bool> rightwards(static_cast<std::size_t>(p.agents));
@@ -190,10 +190,14 @@ Instance generate_warehouse(const WarehouseParams& p, std::uint64_t seed) {
     }
     const int from_right = p.agents - from_left;
     // Left cells: starts of rightward agents and goals of leftward ones; and mirrored.
-    const std::vector<Cell> left_starts = draw_distinct(rng, left, static_cast<std::size_t>(from_left));
-    const std::vector<Cell> right_starts = draw_distinct(rng, right, static_cast<std::size_t>(from_right));
-    const std::vector<Cell> right_goals = draw_distinct(rng, right, static_cast<std::size_t>(from_left));
-    const std::vector<Cell> left_goals = draw_distinct(rng, left, static_cast<std::size_t>(from_right));
+    const std::vector<Cell> left_starts =
+        draw_distinct(rng, left, static_cast<std::size_t>(from_left));
+    const std::vector<Cell> right_starts =
+        draw_distinct(rng, right, static_cast<std::size_t>(from_right));
+    const std::vector<Cell> right_goals =
+        draw_distinct(rng, right, static_cast<std::size_t>(from_left));
+    const std::vector<Cell> left_goals =
+        draw_distinct(rng, left, static_cast<std::size_t>(from_right));
     std::size_t li = 0, ri = 0;
     for (int i = 0; i < p.agents; ++i) {
         if (rightwards[static_cast<std::size_t>(i)]) {
@@ -215,7 +219,8 @@ Instance generate_corridor(const CorridorParams& p, std::uint64_t seed) {
     check_side("corridor", "pocket_depth", p.pocket_depth, 0);
     check_side("corridor", "end_zone", p.end_zone, 0);
     check_agents("corridor", p.agents);
-    const int zone = p.end_zone > 0 ? std::min(p.end_zone, p.length / 2) : std::max(1, p.length / 3);
+    const int zone =
+        p.end_zone > 0 ? std::min(p.end_zone, p.length / 2) : std::max(1, p.length / 3);
     const int width = p.length;
     const int height = 2 * p.pocket_depth + 1;
     const int row = p.pocket_depth;
@@ -242,10 +247,14 @@ Instance generate_corridor(const CorridorParams& p, std::uint64_t seed) {
                 std::to_string(std::min(left.size(), right.size())) + " cells for " +
                 std::to_string(eastward) + " agents");
     Rng rng(seed);
-    const std::vector<Cell> left_starts = draw_distinct(rng, left, static_cast<std::size_t>(eastward));
-    const std::vector<Cell> right_starts = draw_distinct(rng, right, static_cast<std::size_t>(westward));
-    const std::vector<Cell> right_goals = draw_distinct(rng, right, static_cast<std::size_t>(eastward));
-    const std::vector<Cell> left_goals = draw_distinct(rng, left, static_cast<std::size_t>(westward));
+    const std::vector<Cell> left_starts =
+        draw_distinct(rng, left, static_cast<std::size_t>(eastward));
+    const std::vector<Cell> right_starts =
+        draw_distinct(rng, right, static_cast<std::size_t>(westward));
+    const std::vector<Cell> right_goals =
+        draw_distinct(rng, right, static_cast<std::size_t>(eastward));
+    const std::vector<Cell> left_goals =
+        draw_distinct(rng, left, static_cast<std::size_t>(westward));
     for (int i = 0; i < p.agents; ++i) {
         const auto h = static_cast<std::size_t>(i / 2);
         inst.starts.push_back(i % 2 == 0 ? left_starts[h] : right_starts[h]);

@@ -12,7 +12,7 @@
 namespace hocbs::gen {
 
 class Rng {
-public:
+  public:
     explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
     std::uint64_t next() { return engine_(); }
@@ -37,7 +37,7 @@ public:
         }
     }
 
-private:
+  private:
     std::mt19937_64 engine_;
 };
 

@@ -31,9 +31,10 @@ bool mdds_compatible(const Mdd& m1, const Mdd& m2) {
                 const Cell nx = n1[ci];
                 for (const int cj : m2.child_indices(t, j)) {
                     const Cell ny = n2[cj];
-                    if (nx == ny) continue;             // vertex conflict
-                    if (nx == y && ny == x) continue;   // swap
-                    next.push_back((static_cast<std::uint64_t>(ci) << 32) | static_cast<std::uint32_t>(cj));
+                    if (nx == ny) continue;            // vertex conflict
+                    if (nx == y && ny == x) continue;  // swap
+                    next.push_back((static_cast<std::uint64_t>(ci) << 32) |
+                                   static_cast<std::uint32_t>(cj));
                 }
             }
         }
@@ -54,7 +55,8 @@ bool is_cardinal(ConflictClass c) {
 
 }  // namespace
 
-int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry) {
+int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2,
+                                     PairEntry& entry) {
     const Instance& inst = ctx.instance();
     const int c1 = path_cost(node.path(a1), inst.goals[a1]);
     const int c2 = path_cost(node.path(a2), inst.goals[a2]);
@@ -112,10 +114,13 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     return static_cast<int>(cost - c1 - c2);
 }
 
-int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node, std::vector<HeuristicEdge>* why) {
+int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
+                                 std::vector<HeuristicEdge>* why) {
     const Heuristic kind = ctx.config().heuristic;
     if (kind == Heuristic::kNone) return 0;
-    if (!node.classified) throw std::logic_error("HeuristicCalculator::compute: the node's conflicts are not classified");
+    if (!node.classified)
+        throw std::logic_error(
+            "HeuristicCalculator::compute: the node's conflicts are not classified");
     PhaseTimer timer(ctx.stats().time_heuristic_s);
     const int k = ctx.num_agents();
     // Pairs of agents in conflict; for each, whether some conflict is cardinal.
@@ -128,20 +133,24 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node, std::vector<H
     if (kind == Heuristic::kCG) {
         if (why)
             for (const auto& [i, j] : cardinal_pairs) why->push_back({i, j, 1, true, -1});
-        return minimum_vertex_cover(k, {cardinal_pairs.begin(), cardinal_pairs.end()}, &ctx.budget());
+        return minimum_vertex_cover(k, {cardinal_pairs.begin(), cardinal_pairs.end()},
+                                    &ctx.budget());
     }
     // Dependency and weight of a pair are functions of the two agents' constraints
     // (which fix their costs and MDDs), so they are memoised under those.
     std::unordered_map<int, std::string> signatures, parent_signatures;
-    auto signature_in = [&](std::unordered_map<int, std::string>& cache, const CTNode& n, int a) -> const std::string& {
+    auto signature_in = [&](std::unordered_map<int, std::string>& cache, const CTNode& n,
+                            int a) -> const std::string& {
         auto it = cache.find(a);
         if (it == cache.end()) it = cache.emplace(a, ctx.constraint_signature(n, a)).first;
         return it->second;
     };
-    auto signature_of = [&](int a) -> const std::string& { return signature_in(signatures, node, a); };
+    auto signature_of = [&](int a) -> const std::string& {
+        return signature_in(signatures, node, a);
+    };
     auto key_of = [](const std::pair<int, int>& p, const std::string& s1, const std::string& s2) {
-        return std::to_string(p.first) + '/' + std::to_string(p.second) + '/' + std::to_string(s1.size()) + ':' +
-               s1 + s2;
+        return std::to_string(p.first) + '/' + std::to_string(p.second) + '/' +
+               std::to_string(s1.size()) + ':' + s1 + s2;
     };
     // Bounded by the bytes of its keys (about 64 MB; keys grow with the constraints):
     // emptied between nodes, never while this node holds references into it.

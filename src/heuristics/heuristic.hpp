@@ -28,7 +28,7 @@ using PairSolver = Result (*)(const Instance& instance, const SolverConfig& conf
                               const DistanceTable* distances);
 
 class HeuristicCalculator {
-public:
+  public:
     explicit HeuristicCalculator(PairSolver solve_pair) : solve_pair_(solve_pair) {}
 
     // The node's h-value under ctx.config().heuristic (0 for kNone). The node's
@@ -42,7 +42,7 @@ public:
     long long pair_solves() const { return pair_solves_; }
     long long pair_memo_hits() const { return memo_hits_; }
 
-private:
+  private:
     // What is known of a pair of agents under given constraints.
     struct PairEntry {
         signed char dependent = -1;  // -1: not checked yet

@@ -13,7 +13,9 @@ namespace {
 std::vector<std::vector<int>> components(int n, const std::vector<std::pair<int, int>>& edges) {
     std::vector<int> parent(n);
     std::iota(parent.begin(), parent.end(), 0);
-    std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+    std::function<int(int)> find = [&](int x) {
+        return parent[x] == x ? x : parent[x] = find(parent[x]);
+    };
     for (auto [u, v] : edges) parent[find(u)] = find(v);
     std::vector<std::vector<int>> by_root(n);
     std::vector<char> touched(n, 0);
@@ -105,8 +107,8 @@ namespace {
 // that each still needs x_w >= need[w]: the needs, plus, over a greedy matching of
 // the edges among those vertices, what each matched edge still misses (matched edges
 // are vertex-disjoint, so their shortfalls add up).
-int residual_bound(int from, const std::vector<int>& need, const std::vector<WeightedEdge>& by_weight,
-                   std::vector<char>& used) {
+int residual_bound(int from, const std::vector<int>& need,
+                   const std::vector<WeightedEdge>& by_weight, std::vector<char>& used) {
     const int m = static_cast<int>(need.size());
     int bound = 0;
     for (int w = from; w < m; ++w) bound += need[w];
@@ -123,7 +125,8 @@ int residual_bound(int from, const std::vector<int>& need, const std::vector<Wei
 
 // Exact minimum weighted vertex cover of one component (vertices 0..m-1) by branch
 // and bound; nullopt when the step budget runs out first.
-std::optional<int> wmvc_component(int m, std::vector<WeightedEdge> local, long long budget, Budget* limits) {
+std::optional<int> wmvc_component(int m, std::vector<WeightedEdge> local, long long budget,
+                                  Budget* limits) {
     // Heaviest vertices first: their values decide the most.
     std::vector<int> load(m, 0);
     for (const WeightedEdge& e : local) load[e.u] += e.weight, load[e.v] += e.weight;
@@ -138,8 +141,9 @@ std::optional<int> wmvc_component(int m, std::vector<WeightedEdge> local, long l
         if (e.u > e.v) std::swap(e.u, e.v);
     }
     std::vector<WeightedEdge> by_weight = local;
-    std::stable_sort(by_weight.begin(), by_weight.end(),
-                     [](const WeightedEdge& a, const WeightedEdge& b) { return a.weight > b.weight; });
+    std::stable_sort(
+        by_weight.begin(), by_weight.end(),
+        [](const WeightedEdge& a, const WeightedEdge& b) { return a.weight > b.weight; });
     std::vector<std::vector<std::pair<int, int>>> earlier(m), later(m);  // (other, weight)
     for (const WeightedEdge& e : local) {
         later[e.u].emplace_back(e.v, e.weight);
@@ -189,8 +193,8 @@ std::optional<int> wmvc_component(int m, std::vector<WeightedEdge> local, long l
 
 }  // namespace
 
-int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges, long long step_budget,
-                                  Budget* budget) {
+int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
+                                  long long step_budget, Budget* budget) {
     std::vector<std::pair<int, int>> plain;
     for (const WeightedEdge& e : edges) plain.emplace_back(e.u, e.v);
     int total = 0;
@@ -208,8 +212,9 @@ int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
         }
         // Out of budget: the root bound (a weighted matching), admissible.
         std::vector<WeightedEdge> by_weight = local;
-        std::stable_sort(by_weight.begin(), by_weight.end(),
-                         [](const WeightedEdge& a, const WeightedEdge& b) { return a.weight > b.weight; });
+        std::stable_sort(
+            by_weight.begin(), by_weight.end(),
+            [](const WeightedEdge& a, const WeightedEdge& b) { return a.weight > b.weight; });
         std::vector<int> need(m, 0);
         std::vector<char> used(m, 0);
         total += residual_bound(0, need, by_weight, used);

@@ -20,7 +20,8 @@ struct WeightedEdge {
 
 // Size of a minimum vertex cover of an undirected graph on n vertices (exact:
 // branch and bound per connected component).
-int minimum_vertex_cover(int n, const std::vector<std::pair<int, int>>& edges, Budget* budget = nullptr);
+int minimum_vertex_cover(int n, const std::vector<std::pair<int, int>>& edges,
+                         Budget* budget = nullptr);
 
 // Exact minimum edge-weighted vertex cover, per connected component, by branch and
 // bound (vertices heaviest first, bounded below by the vertices' remaining needs plus
@@ -30,6 +31,7 @@ int minimum_vertex_cover(int n, const std::vector<std::pair<int, int>>& edges, B
 // lower bound, i.e. admissible.
 inline constexpr long long kWeightedCoverSteps = 200000;
 int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
-                                  long long step_budget = kWeightedCoverSteps, Budget* budget = nullptr);
+                                  long long step_budget = kWeightedCoverSteps,
+                                  Budget* budget = nullptr);
 
 }  // namespace hocbs

@@ -8,14 +8,14 @@
 namespace hocbs {
 
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(std::string file, int line, std::string message);
 
     const std::string& file() const { return file_; }
     int line() const { return line_; }
     const std::string& message() const { return message_; }
 
-private:
+  private:
     std::string file_;
     int line_;
     std::string message_;

@@ -83,8 +83,10 @@ std::string quote(std::string_view s) {
     std::string out;
     for (char c : s.substr(0, 40)) {
         const auto u = static_cast<unsigned char>(c);
-        if (c == '\t') out += "\\t";
-        else out += (u >= 0x20 && u < 0x7f) ? c : '?';
+        if (c == '\t')
+            out += "\\t";
+        else
+            out += (u >= 0x20 && u < 0x7f) ? c : '?';
     }
     if (s.size() > 40) out += "...";
     return "'" + out + "'";
@@ -154,25 +156,28 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
         if (got == 0) break;
         const std::string_view part(chunk, got);
         if (const std::size_t nul = part.find('\0'); nul != std::string_view::npos) {
-            line += static_cast<int>(std::count(text.begin(), text.end(), '\n') +
-                                     std::count(part.begin(), part.begin() + static_cast<long>(nul), '\n'));
+            line += static_cast<int>(
+                std::count(text.begin(), text.end(), '\n') +
+                std::count(part.begin(), part.begin() + static_cast<long>(nul), '\n'));
             throw InputError(path, line, "not a text file (a NUL byte)");
         }
         if (text.size() + got > max_bytes)
-            throw InputError(path, 0, "is larger than " + std::to_string(max_bytes >> 20) +
-                                          " MiB, the limit for this kind of file");
+            throw InputError(path, 0,
+                             "is larger than " + std::to_string(max_bytes >> 20) +
+                                 " MiB, the limit for this kind of file");
         text.append(part);
     }
-    if (in.bad()) throw InputError(path, 0, std::string("cannot read file: ") + std::strerror(errno));
+    if (in.bad())
+        throw InputError(path, 0, std::string("cannot read file: ") + std::strerror(errno));
     return text;
 }
 
 Grid parse_map(std::string_view text, const std::string& file, const MapReadOptions& options) {
     for (char c : options.blocked) {
         if (kKnownMapChars.find(c) == std::string_view::npos)
-            throw InputError(file, 0,
-                             "the blocked set may only contain map characters .GS@OTW, got " +
-                                 show_char(c));
+            throw InputError(
+                file, 0,
+                "the blocked set may only contain map characters .GS@OTW, got " + show_char(c));
     }
     text = skip_bom(text);
     const std::vector<std::string_view> lines = split_lines(text);
@@ -194,9 +199,9 @@ Grid parse_map(std::string_view text, const std::string& file, const MapReadOpti
                              "unknown header line " + quote(line) +
                                  " (expected 'type', 'height', 'width' or 'map')");
         if (words.size() != 2)
-            throw InputError(file, line_no,
-                             "header line " + quote(line) + " should be '" + std::string(key) +
-                                 " <value>'");
+            throw InputError(
+                file, line_no,
+                "header line " + quote(line) + " should be '" + std::string(key) + " <value>'");
         if (key == "type") {
             if (have_type) throw InputError(file, line_no, "duplicate 'type' header line");
             have_type = true;
@@ -207,9 +212,9 @@ Grid parse_map(std::string_view text, const std::string& file, const MapReadOpti
             throw InputError(file, line_no, "duplicate '" + std::string(key) + "' header line");
         long long value = 0;
         if (!parse_int(words[1], value) || value <= 0)
-            throw InputError(file, line_no,
-                             std::string(key) + " must be a positive integer, got " +
-                                 quote(words[1]));
+            throw InputError(
+                file, line_no,
+                std::string(key) + " must be a positive integer, got " + quote(words[1]));
         if (value > kMaxMapSide)
             throw InputError(file, line_no,
                              std::string(key) + " " + std::to_string(value) +
@@ -247,9 +252,9 @@ Grid parse_map(std::string_view text, const std::string& file, const MapReadOpti
         for (int x = 0; x < w; ++x) {
             const char c = row[x];
             if (kKnownMapChars.find(c) == std::string_view::npos)
-                throw InputError(file, line_no,
-                                 "unknown map character " + show_char(c) + " at x=" +
-                                     std::to_string(x));
+                throw InputError(
+                    file, line_no,
+                    "unknown map character " + show_char(c) + " at x=" + std::to_string(x));
             blocked[static_cast<std::size_t>(y) * w + x] =
                 options.blocked.find(c) != std::string::npos;
         }
@@ -280,9 +285,9 @@ std::size_t check_scen_header(const std::vector<std::string_view>& lines, const 
         throw InputError(file, line_no,
                          "expected 'version 1' as the first line, got " + quote(trim(lines[i])));
     if (words.size() != 2 || (words[1] != "1" && words[1] != "1.0"))
-        throw InputError(file, line_no,
-                         "unsupported scenario version " + quote(trim(lines[i])) +
-                             " (expected 'version 1')");
+        throw InputError(
+            file, line_no,
+            "unsupported scenario version " + quote(trim(lines[i])) + " (expected 'version 1')");
     return i + 1;
 }
 
@@ -294,9 +299,9 @@ std::vector<ScenRow> parse_scen(std::string_view text, const std::string& file, 
     const std::vector<std::string_view> lines = split_lines(skip_bom(text));
     std::size_t i = check_scen_header(lines, file);
 
-    static constexpr const char* kFieldNames[9] = {
-        "bucket", "map", "map width", "map height", "start x",
-        "start y", "goal x", "goal y", "optimal length"};
+    static constexpr const char* kFieldNames[9] = {"bucket",     "map",     "map width",
+                                                   "map height", "start x", "start y",
+                                                   "goal x",     "goal y",  "optimal length"};
     std::vector<ScenRow> rows;
     std::unordered_map<Cell, int> start_owner, goal_owner;
     for (; i < lines.size() && static_cast<int>(rows.size()) < k; ++i) {
@@ -323,9 +328,9 @@ std::vector<ScenRow> parse_scen(std::string_view text, const std::string& file, 
         row.start = {static_cast<int>(v[4]), static_cast<int>(v[5])};
         row.goal = {static_cast<int>(v[6]), static_cast<int>(v[7])};
         if (!parse_double(f[8], row.optimal_length))
-            throw InputError(file, line_no,
-                             std::string("field 9 (optimal length) is not a number: ") +
-                                 quote(f[8]));
+            throw InputError(
+                file, line_no,
+                std::string("field 9 (optimal length) is not a number: ") + quote(f[8]));
         if (row.map_width != grid.width() || row.map_height != grid.height())
             throw InputError(file, line_no,
                              "the scenario is for a " + std::to_string(row.map_width) + "x" +
@@ -346,9 +351,9 @@ std::vector<ScenRow> parse_scen(std::string_view text, const std::string& file, 
             auto [it, fresh] = owner->emplace(grid.cell(p), agent);
             if (!fresh)
                 throw InputError(file, line_no,
-                                 std::string(what) + " " + show_point(p) + " is also the " +
-                                     what + " of agent " + std::to_string(it->second) +
-                                     " (line " + std::to_string(rows[it->second].line) + ")");
+                                 std::string(what) + " " + show_point(p) + " is also the " + what +
+                                     " of agent " + std::to_string(it->second) + " (line " +
+                                     std::to_string(rows[it->second].line) + ")");
         }
         rows.push_back(std::move(row));
     }
@@ -417,15 +422,19 @@ void write_instance(const Instance& instance, const std::string& map_path,
     std::ostringstream map_text, scen_text;
     write_map(map_text, instance.grid);
     write_scen(scen_text, instance, map_name);
-    for (const auto& [path, text] : {std::pair{map_path, map_text.str()}, std::pair{scen_path, scen_text.str()}}) {
+    for (const auto& [path, text] :
+         {std::pair{map_path, map_text.str()}, std::pair{scen_path, scen_text.str()}}) {
         const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
         {
             std::ofstream file(tmp, std::ios::binary);
-            if (!file) throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
+            if (!file)
+                throw InputError(path, 0,
+                                 std::string("cannot write file: ") + std::strerror(errno));
             file.write(text.data(), static_cast<std::streamsize>(text.size()));
             if (!file.flush()) {
                 std::remove(tmp.c_str());
-                throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
+                throw InputError(path, 0,
+                                 std::string("cannot write file: ") + std::strerror(errno));
             }
         }
         if (std::rename(tmp.c_str(), path.c_str()) != 0) {

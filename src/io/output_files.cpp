@@ -15,16 +15,20 @@ namespace hocbs {
 
 namespace {
 
-bool identity(const std::string& path, struct stat& st) { return !path.empty() && ::stat(path.c_str(), &st) == 0; }
+bool identity(const std::string& path, struct stat& st) {
+    return !path.empty() && ::stat(path.c_str(), &st) == 0;
+}
 
 }  // namespace
 
 bool same_file(const std::string& a, const std::string& b) {
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     return identity(a, sa) && identity(b, sb) && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-void refuse_to_overwrite_inputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
+void refuse_to_overwrite_inputs(const std::vector<std::string>& outputs,
+                                const std::vector<std::string>& inputs) {
     namespace fs = std::filesystem;
     for (std::size_t i = 0; i < outputs.size(); ++i) {
         const std::string& out = outputs[i];
@@ -36,8 +40,9 @@ void refuse_to_overwrite_inputs(const std::vector<std::string>& outputs, const s
             const fs::path mine = fs::weakly_canonical(out, ec);
             for (std::size_t j = 0; j < i && !ec; ++j)
                 if (!outputs[j].empty() && fs::weakly_canonical(outputs[j], ec) == mine && !ec)
-                    throw InputError(out, 0, "refusing to write two outputs to one file (" + outputs[j] + " and " +
-                                                 out + ")");
+                    throw InputError(out, 0,
+                                     "refusing to write two outputs to one file (" + outputs[j] +
+                                         " and " + out + ")");
             continue;
         }
         if (S_ISDIR(so.st_mode)) throw InputError(out, 0, "is a directory, not a file");
@@ -45,16 +50,20 @@ void refuse_to_overwrite_inputs(const std::vector<std::string>& outputs, const s
         if (S_ISCHR(so.st_mode)) continue;
         for (const std::string& in : inputs)
             if (same_file(out, in))
-                throw InputError(out, 0, "refusing to overwrite the input file " + in + " (choose another name)");
+                throw InputError(
+                    out, 0,
+                    "refusing to overwrite the input file " + in + " (choose another name)");
         for (std::size_t j = 0; j < i; ++j)
             if (same_file(out, outputs[j]))
-                throw InputError(out, 0, "refusing to write two outputs to one file (" + outputs[j] + " and " +
-                                             out + ")");
+                throw InputError(out, 0,
+                                 "refusing to write two outputs to one file (" + outputs[j] +
+                                     " and " + out + ")");
     }
 }
 
 void write_file_atomically(const std::string& given, std::string_view text) {
-    write_file_atomically(given, [&](const std::function<void(std::string_view)>& sink) { sink(text); });
+    write_file_atomically(given,
+                          [&](const std::function<void(std::string_view)>& sink) { sink(text); });
 }
 
 void write_file_atomically(const std::string& given, const ChunkWriter& produce) {
@@ -87,7 +96,8 @@ void write_file_atomically(const std::string& given, const ChunkWriter& produce)
     };
     if (exists && !S_ISREG(st.st_mode)) {  // a device, FIFO or socket: in place
         const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-        if (fd < 0) throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
+        if (fd < 0)
+            throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
         write_all(fd, path);
         ::close(fd);
         return;
@@ -100,16 +110,18 @@ void write_file_atomically(const std::string& given, const ChunkWriter& produce)
     std::string tmp = (parent.empty() ? std::string(".") : parent.string()) + "/." +
                       fs::path(path).filename().string() + ".tmp-XXXXXX";
     const int fd = ::mkstemp(tmp.data());
-    if (fd < 0) throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
+    if (fd < 0)
+        throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
     try {
         write_all(fd, path);
         // Keep an existing file's permissions (mkstemp makes 0600).
         ::fchmod(fd, exists ? (st.st_mode & 07777) : (0666 & ~[] {
-            const mode_t m = ::umask(0);
-            ::umask(m);
-            return m;
-        }()));
-        if (::close(fd) != 0) throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
+                     const mode_t m = ::umask(0);
+                     ::umask(m);
+                     return m;
+                 }()));
+        if (::close(fd) != 0)
+            throw InputError(path, 0, std::string("cannot write file: ") + std::strerror(errno));
     } catch (...) {
         ::unlink(tmp.c_str());
         throw;

@@ -24,7 +24,8 @@ nlohmann::json result_to_json(const Result& r, const Instance& instance) {
     }
     split_on["unclassified"] = s.split_on[0];
     json found = json::object();
-    for (int k = 1; k < kNumConflictKinds; ++k) found[to_string(static_cast<ConflictKind>(k))] = s.reasoning_found[k];
+    for (int k = 1; k < kNumConflictKinds; ++k)
+        found[to_string(static_cast<ConflictKind>(k))] = s.reasoning_found[k];
     json stats = {
         {"ct_expanded", s.ct_expanded},
         {"ct_generated", s.ct_generated},
@@ -92,7 +93,11 @@ std::string tracker_actions(const Path& path, const Grid& grid) {
     for (int t = 1; t <= end; ++t) {
         const Point a = grid.point(path[t - 1]);
         const Point b = grid.point(path[t]);
-        const char action = b.x > a.x ? 'r' : b.x < a.x ? 'l' : b.y > a.y ? 'd' : b.y < a.y ? 'u' : 'w';
+        const char action = b.x > a.x   ? 'r'
+                            : b.x < a.x ? 'l'
+                            : b.y > a.y ? 'd'
+                            : b.y < a.y ? 'u'
+                                        : 'w';
         if (action != run) {
             flush();
             run = action;
@@ -118,9 +123,9 @@ void write_plan(std::ostream& out, PlanFormat format, const Result& r, const Ins
             std::string map_name = inst.map_file;
             if (const auto slash = map_name.find_last_of('/'); slash != std::string::npos)
                 map_name = map_name.substr(slash + 1);
-            out << "agents=" << inst.num_agents() << "\nmap_file=" << map_name
-                << "\nsolver=hocbs-" << r.solver << "\nsolved=" << (r.plan.empty() ? 0 : 1)
-                << "\nsoc=" << r.soc << "\nsoc_lb=" << r.lower_bound << "\nmakespan=" << r.makespan
+            out << "agents=" << inst.num_agents() << "\nmap_file=" << map_name << "\nsolver=hocbs-"
+                << r.solver << "\nsolved=" << (r.plan.empty() ? 0 : 1) << "\nsoc=" << r.soc
+                << "\nsoc_lb=" << r.lower_bound << "\nmakespan=" << r.makespan
                 << "\ncomp_time=" << static_cast<long long>(r.runtime_s * 1000) << "\nstarts=";
             for (Cell c : inst.starts) out << xy(c) << ',';
             out << "\ngoals=";

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/result.hpp"
 #include "core/instance.hpp"
+#include "core/result.hpp"
 
 namespace hocbs {
 

@@ -9,7 +9,8 @@
 namespace hocbs {
 
 // At most `limit` bytes of a file ("" if it cannot be read).
-std::string read_small_file(const std::filesystem::path& file, std::size_t limit = std::size_t{1} << 20);
+std::string read_small_file(const std::filesystem::path& file,
+                            std::size_t limit = std::size_t{1} << 20);
 // The last non-empty line of a file, at most 200 characters (for messages).
 std::string last_line(const std::filesystem::path& file);
 // The last `lines` non-empty lines of a file, joined by " | ", at most 600 characters.

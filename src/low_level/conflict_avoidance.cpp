@@ -28,7 +28,8 @@ ConflictAvoidanceTable::CellEvents& ConflictAvoidanceTable::events_for_update(Ce
 }
 
 template <class At, class Enter, class Park>
-void ConflictAvoidanceTable::for_each_event(const Path& path, At on_at, Enter on_enter, Park on_park) {
+void ConflictAvoidanceTable::for_each_event(const Path& path, At on_at, Enter on_enter,
+                                            Park on_park) {
     const int end = static_cast<int>(path.size()) - 1;
     for (int t = 0; t < end; ++t) {
         on_at(path[t], t);
@@ -64,7 +65,8 @@ void ConflictAvoidanceTable::remove_path(const Path& path) {
         [&](Cell v, int t) {
             if (CellEvents* e = list(v)) erase_one(e->parked, t);
         });
-    if (auto it = ends_.find(static_cast<int>(path.size()) - 1); it != ends_.end() && --it->second == 0)
+    if (auto it = ends_.find(static_cast<int>(path.size()) - 1);
+        it != ends_.end() && --it->second == 0)
         ends_.erase(it);
 }
 

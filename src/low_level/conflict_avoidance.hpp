@@ -15,7 +15,7 @@
 namespace hocbs {
 
 class ConflictAvoidanceTable {
-public:
+  public:
     explicit ConflictAvoidanceTable(int num_cells = 0) : slot_(num_cells, -1) {}
 
     void add_path(const Path& path);
@@ -30,7 +30,7 @@ public:
     int horizon() const { return ends_.empty() ? 0 : ends_.rbegin()->first; }
     bool empty() const { return ends_.empty(); }
 
-private:
+  private:
     // Per touched cell: the times agents are at it before their paths end, the moves
     // into it (time, from), and the end times of the paths parked on it. Unsorted;
     // removal swaps with the last entry.

@@ -22,7 +22,8 @@ void insert_sorted(std::vector<T>& v, const T& x) {
 
 std::optional<Constraint> constraint_for(const Constraint& c, int agent) {
     if (c.agent == agent) return c;
-    if (c.kind == ConstraintKind::kLengthMax) return Constraint::range(agent, c.cell, c.t, kForever);
+    if (c.kind == ConstraintKind::kLengthMax)
+        return Constraint::range(agent, c.cell, c.t, kForever);
     return std::nullopt;
 }
 
@@ -34,17 +35,21 @@ std::string describe(const Constraint& c, const Grid& grid) {
     const std::string a = "a" + std::to_string(c.agent);
     const std::string t = std::to_string(c.t);
     switch (c.kind) {
-        case ConstraintKind::kVertex: return "vertex(" + a + ", " + cell(c.cell) + ", t=" + t + ")";
+        case ConstraintKind::kVertex:
+            return "vertex(" + a + ", " + cell(c.cell) + ", t=" + t + ")";
         case ConstraintKind::kEdge:
             return "edge(" + a + ", " + cell(c.cell) + "->" + cell(c.cell2) + ", t=" + t + ")";
-        case ConstraintKind::kPositive: return "positive(" + a + ", " + cell(c.cell) + ", t=" + t + ")";
+        case ConstraintKind::kPositive:
+            return "positive(" + a + ", " + cell(c.cell) + ", t=" + t + ")";
         case ConstraintKind::kRange:
             return "range(" + a + ", " + cell(c.cell) + ", t=" + t + ".." +
                    (c.t2 >= kForever ? std::string("inf") : std::to_string(c.t2)) + ")";
         case ConstraintKind::kBarrier:
             return "barrier(" + a + ", " + cell(c.cell) + ".." + cell(c.cell2) + ", t=" + t + ")";
-        case ConstraintKind::kLengthMax: return "length(" + a + ") <= " + t;
-        case ConstraintKind::kLengthMin: return "length(" + a + ") > " + t;
+        case ConstraintKind::kLengthMax:
+            return "length(" + a + ") <= " + t;
+        case ConstraintKind::kLengthMin:
+            return "length(" + a + ") > " + t;
     }
     return "?";
 }
@@ -71,11 +76,14 @@ void ConstraintTable::add(const Constraint& c) {
             break;
         case ConstraintKind::kPositive:
             // Two positive constraints at one time on different cells: no path at all.
-        {
-            const auto it = std::lower_bound(positive_.begin(), positive_.end(), std::pair<int, Cell>(c.t, kNoCell));
-            if (it == positive_.end() || it->first != c.t) positive_.insert(it, {c.t, c.cell});
-            else if (it->second != c.cell) contradictory_ = true;
-        }
+            {
+                const auto it = std::lower_bound(positive_.begin(), positive_.end(),
+                                                 std::pair<int, Cell>(c.t, kNoCell));
+                if (it == positive_.end() || it->first != c.t)
+                    positive_.insert(it, {c.t, c.cell});
+                else if (it->second != c.cell)
+                    contradictory_ = true;
+            }
             last_time_ = std::max(last_time_, c.t);
             if (c.cell != goal_) last_positive_elsewhere_ = std::max(last_positive_elsewhere_, c.t);
             break;
@@ -83,8 +91,10 @@ void ConstraintTable::add(const Constraint& c) {
             insert_sorted(ranges_, Range{c.cell, c.t, c.t2});
             range_cells_.set(c.cell);
             if (c.t2 >= kForever) forever_.emplace_back(c.cell, c.t);
-            if (c.t2 < kForever) last_time_ = std::max(last_time_, c.t2);
-            else last_time_ = std::max(last_time_, c.t);
+            if (c.t2 < kForever)
+                last_time_ = std::max(last_time_, c.t2);
+            else
+                last_time_ = std::max(last_time_, c.t);
             if (c.cell == goal_) goal_blocked_until_ = std::max(goal_blocked_until_, c.t2);
             break;
         case ConstraintKind::kBarrier: {
@@ -120,13 +130,17 @@ void ConstraintTable::add(const Constraint& c) {
 bool ConstraintTable::vertex_allowed(Cell v, int t) const {
     if (count_ == 0) return true;
     if (!positive_.empty()) {
-        const auto it = std::lower_bound(positive_.begin(), positive_.end(), std::pair<int, Cell>(t, kNoCell));
+        const auto it =
+            std::lower_bound(positive_.begin(), positive_.end(), std::pair<int, Cell>(t, kNoCell));
         if (it != positive_.end() && it->first == t && it->second != v) return false;
     }
     if (t >= length_max_ && v != goal_) return false;
-    if (vertex_cells_.may_contain(v) && std::binary_search(vertex_.begin(), vertex_.end(), key(v, t))) return false;
+    if (vertex_cells_.may_contain(v) &&
+        std::binary_search(vertex_.begin(), vertex_.end(), key(v, t)))
+        return false;
     if (range_cells_.may_contain(v)) {
-        for (auto it = std::lower_bound(ranges_.begin(), ranges_.end(), Range{v, std::numeric_limits<int>::min(), 0});
+        for (auto it = std::lower_bound(ranges_.begin(), ranges_.end(),
+                                        Range{v, std::numeric_limits<int>::min(), 0});
              it != ranges_.end() && it->cell == v; ++it) {
             if (it->t1 <= t && t <= it->t2) return false;
         }
@@ -137,13 +151,15 @@ bool ConstraintTable::vertex_allowed(Cell v, int t) const {
 bool ConstraintTable::move_allowed(Cell u, Cell v, int t) const {
     if (count_ == 0) return true;
     if (!vertex_allowed(v, t)) return false;
-    return !edge_cells_.may_contain(u) || !std::binary_search(edge_.begin(), edge_.end(), EdgeKey{u, v, t});
+    return !edge_cells_.may_contain(u) ||
+           !std::binary_search(edge_.begin(), edge_.end(), EdgeKey{u, v, t});
 }
 
 int ConstraintTable::earliest_finish() const {
     const int earliest =
         std::max({length_min_, goal_blocked_until_ + 1, last_positive_elsewhere_ + 1});
-    if (contradictory_ || goal_blocked_until_ >= kForever || earliest > length_max_) return kForever;
+    if (contradictory_ || goal_blocked_until_ >= kForever || earliest > length_max_)
+        return kForever;
     return earliest;
 }
 
@@ -151,7 +167,8 @@ bool path_satisfies(const Path& path, const ConstraintTable& table) {
     if (table.empty()) return true;
     const int end = static_cast<int>(path.size()) - 1;
     for (int t = 0; t <= end; ++t) {
-        if (t == 0 ? !table.vertex_allowed(path[0], 0) : !table.move_allowed(path[t - 1], path[t], t))
+        if (t == 0 ? !table.vertex_allowed(path[0], 0)
+                   : !table.move_allowed(path[t - 1], path[t], t))
             return false;
     }
     int cost = end;

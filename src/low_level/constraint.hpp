@@ -38,15 +38,27 @@ struct Constraint {
     int t = 0;
     int t2 = 0;
 
-    static Constraint vertex(int a, Cell v, int t) { return {a, ConstraintKind::kVertex, v, kNoCell, t, t}; }
-    static Constraint edge(int a, Cell u, Cell v, int t) { return {a, ConstraintKind::kEdge, u, v, t, t}; }
-    static Constraint positive(int a, Cell v, int t) { return {a, ConstraintKind::kPositive, v, kNoCell, t, t}; }
-    static Constraint range(int a, Cell v, int t1, int t2) { return {a, ConstraintKind::kRange, v, kNoCell, t1, t2}; }
+    static Constraint vertex(int a, Cell v, int t) {
+        return {a, ConstraintKind::kVertex, v, kNoCell, t, t};
+    }
+    static Constraint edge(int a, Cell u, Cell v, int t) {
+        return {a, ConstraintKind::kEdge, u, v, t, t};
+    }
+    static Constraint positive(int a, Cell v, int t) {
+        return {a, ConstraintKind::kPositive, v, kNoCell, t, t};
+    }
+    static Constraint range(int a, Cell v, int t1, int t2) {
+        return {a, ConstraintKind::kRange, v, kNoCell, t1, t2};
+    }
     static Constraint barrier(int a, Cell from, Cell to, int t_at_to) {
         return {a, ConstraintKind::kBarrier, from, to, t_at_to, t_at_to};
     }
-    static Constraint length_max(int a, Cell goal, int t) { return {a, ConstraintKind::kLengthMax, goal, kNoCell, t, t}; }
-    static Constraint length_min(int a, Cell goal, int t) { return {a, ConstraintKind::kLengthMin, goal, kNoCell, t, t}; }
+    static Constraint length_max(int a, Cell goal, int t) {
+        return {a, ConstraintKind::kLengthMax, goal, kNoCell, t, t};
+    }
+    static Constraint length_min(int a, Cell goal, int t) {
+        return {a, ConstraintKind::kLengthMin, goal, kNoCell, t, t};
+    }
 
     bool operator==(const Constraint&) const = default;
 };
@@ -62,7 +74,7 @@ std::string describe(const Constraint& c, const Grid& grid);
 // All constraints on one agent, indexed for the low level's and the MDDs' queries:
 // sorted flat vectors searched by binary search, behind a 256-bit cell filter.
 class ConstraintTable {
-public:
+  public:
     ConstraintTable() = default;
     ConstraintTable(const Grid& grid, Cell goal);
 
@@ -92,7 +104,7 @@ public:
     bool empty() const { return count_ == 0; }
     int size() const { return count_; }
 
-private:
+  private:
     static std::uint64_t key(Cell v, int t) {
         return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(v)) << 32) |
                static_cast<std::uint32_t>(t);
@@ -110,8 +122,8 @@ private:
     CellFilter vertex_cells_, range_cells_, edge_cells_;
     int count_ = 0;
     int last_time_ = 0;
-    int length_min_ = 0;         // cost must be >= this
-    int length_max_ = kForever;  // cost must be <= this
+    int length_min_ = 0;           // cost must be >= this
+    int length_max_ = kForever;    // cost must be <= this
     int goal_blocked_until_ = -1;  // last time the goal cell itself is forbidden
     // Sorted flat vectors (a table holds tens of constraints and is built for every
     // low-level call, so node-based hash containers cost more in allocation than they

@@ -23,12 +23,15 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
     // (the cost is one more than the last time off the goal). Without such a
     // constraint every state counts as `left`. A state is coded as 2 * cell + left.
     const int lm = ct.min_cost();
-    auto left_after = [&](bool left, Cell v, int t) { return left || lm <= 0 || (t >= lm - 1 && v != goal); };
+    auto left_after = [&](bool left, Cell v, int t) {
+        return left || lm <= 0 || (t >= lm - 1 && v != goal);
+    };
     // Scratch per thread: the index of a state in the level being built, -1 if absent.
     thread_local std::vector<int> mark;
-    if (mark.size() < 2 * static_cast<std::size_t>(grid.num_cells())) mark.assign(2 * grid.num_cells(), -1);
+    if (mark.size() < 2 * static_cast<std::size_t>(grid.num_cells()))
+        mark.assign(2 * grid.num_cells(), -1);
 
-    std::vector<std::vector<int>> levels(cost + 1);        // state codes
+    std::vector<std::vector<int>> levels(cost + 1);          // state codes
     std::vector<std::vector<int>> begin(cost), edges(cost);  // CSR of the moves, per level
     levels[0] = {2 * start + static_cast<int>(left_after(false, start, 0))};
     for (int t = 1; t <= cost; ++t) {
@@ -95,7 +98,8 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
             for (int e = begin[t][i]; e < begin[t][i + 1]; ++e) {
                 const int c = edges[t][e];
                 if (alive[t + 1][c])
-                    moves.push_back(from << 32 | static_cast<std::uint32_t>(mdd.index_of(levels[t + 1][c] >> 1, t + 1)));
+                    moves.push_back(from << 32 | static_cast<std::uint32_t>(
+                                                     mdd.index_of(levels[t + 1][c] >> 1, t + 1)));
             }
         }
         std::sort(moves.begin(), moves.end());
@@ -144,8 +148,10 @@ bool Mdd::has_move(Cell u, Cell v, int t) const {
 bool Mdd::unchanged_by(const Constraint& c) const {
     if (empty()) return false;
     switch (c.kind) {
-        case ConstraintKind::kVertex: return !contains(c.cell, c.t);
-        case ConstraintKind::kEdge: return !has_move(c.cell, c.cell2, c.t);
+        case ConstraintKind::kVertex:
+            return !contains(c.cell, c.t);
+        case ConstraintKind::kEdge:
+            return !has_move(c.cell, c.cell2, c.t);
         case ConstraintKind::kRange: {
             // Past cost + 1 every level is the goal's, as at cost + 1: a range starting
             // later is checked there.
@@ -155,7 +161,8 @@ bool Mdd::unchanged_by(const Constraint& c) const {
             }
             return true;
         }
-        default: return false;
+        default:
+            return false;
     }
 }
 

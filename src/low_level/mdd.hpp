@@ -15,7 +15,7 @@
 namespace hocbs {
 
 class Mdd {
-public:
+  public:
     // Builds the MDD of paths start -> goal of cost exactly `cost` (the agent is at the
     // goal at `cost` and may stay there forever). Empty() when no such path exists.
     // Under a length constraint "cost >= m" (target reasoning) the nodes and moves are
@@ -59,7 +59,7 @@ public:
     // Number of MDD nodes.
     long long size() const;
 
-private:
+  private:
     int index_of(Cell v, int t) const;
     int cost_ = 0;
     Cell goal_ = kNoCell;

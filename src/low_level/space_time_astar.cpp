@@ -28,7 +28,7 @@ struct Node {
 // State key -> node index, open addressing with generation stamps so that clearing
 // between searches costs nothing (one per thread, reused by every search).
 class StateIndex {
-public:
+  public:
     void clear() {
         if (++generation_ == 0) {  // wrapped: wipe the stamps once
             std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -57,7 +57,7 @@ public:
         return &values_[i];
     }
 
-private:
+  private:
     static std::size_t hash(std::uint64_t x) {
         x ^= x >> 33;
         x *= 0xFF51AFD7ED558CCDULL;
@@ -93,9 +93,11 @@ private:
 
 }  // namespace
 
-int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from, const ConstraintTable& ct,
-                     const std::vector<int>& dist, long long max_expansions, int fallback) {
-    if (!grid.is_free(start) || dist[start] >= DistanceTable::kUnreachable) return DistanceTable::kUnreachable;
+int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from,
+                     const ConstraintTable& ct, const std::vector<int>& dist,
+                     long long max_expansions, int fallback) {
+    if (!grid.is_free(start) || dist[start] >= DistanceTable::kUnreachable)
+        return DistanceTable::kUnreachable;
     if (!ct.vertex_allowed(start, 0)) return DistanceTable::kUnreachable;
     if (start == target) return 0;
     // After `settle` the constraints no longer depend on time: states merge per cell,
@@ -151,7 +153,8 @@ std::vector<std::pair<Cell, int>> earliest_blocks(const ConstraintTable& table) 
     return out;
 }
 
-std::vector<int> deadlines(const Grid& grid, Cell goal, const std::vector<std::pair<Cell, int>>& blocks) {
+std::vector<int> deadlines(const Grid& grid, Cell goal,
+                           const std::vector<std::pair<Cell, int>>& blocks) {
     constexpr int kNone = kNoDeadline;
     std::vector<int> until(static_cast<std::size_t>(grid.num_cells()), kNone);
     for (const auto& [cell, from] : blocks) until[cell] = std::min(until[cell], from);
@@ -202,7 +205,8 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
 
     // After `settle`, neither the constraints nor the avoidance table depend on time.
     const int settle = std::max({ct.last_constrained_time(), req.avoid ? req.avoid->horizon() : 0,
-                                 earliest_finish}) + 1;
+                                 earliest_finish}) +
+                       1;
     auto heuristic = [&](Cell c, int t) { return std::max(dist[c], earliest_finish - t); };
     // A state is (cell, time, waited-at-goal): whether the agent reached the goal cell
     // by waiting there. Only an arrival (or the start) can be the time after which the
@@ -234,8 +238,10 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
     };
     auto order_key = [](int f, int conflicts, int t) {
         constexpr std::uint64_t kConflictMax = (1U << 20) - 1, kDepthMax = (1U << 24) - 1;
-        const std::uint64_t c = std::min<std::uint64_t>(static_cast<std::uint64_t>(conflicts), kConflictMax);
-        const std::uint64_t d = kDepthMax - std::min<std::uint64_t>(static_cast<std::uint64_t>(t), kDepthMax);
+        const std::uint64_t c =
+            std::min<std::uint64_t>(static_cast<std::uint64_t>(conflicts), kConflictMax);
+        const std::uint64_t d =
+            kDepthMax - std::min<std::uint64_t>(static_cast<std::uint64_t>(t), kDepthMax);
         return (static_cast<std::uint64_t>(f) << 44) | (c << 24) | d;
     };
 
@@ -249,7 +255,8 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
             // expanded before an earlier one; dropping the earlier one then answered a
             // cost too high, found by mapf-certify: 98 for 97 on maze-32-32-2.)
             Node& old = nodes[*slot];
-            if (old.closed ? old.t <= t : (old.t < t || (old.t == t && old.conflicts <= conflicts))) return;
+            if (old.closed ? old.t <= t : (old.t < t || (old.t == t && old.conflicts <= conflicts)))
+                return;
             old.stale = true;
         }
         const int f = std::max(t + heuristic(c, t), req.min_cost);
@@ -281,7 +288,8 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
         auto expand = [&](Cell next) {
             if (!ct.move_allowed(cur.cell, next, t)) return;
             if (deadline && t > (*deadline)[next]) return;
-            if (t + heuristic(next, t) > ct.latest_finish() && ct.latest_finish() < kForever) return;
+            if (t + heuristic(next, t) > ct.latest_finish() && ct.latest_finish() < kForever)
+                return;
             int conflicts = cur.conflicts;
             if (req.avoid) {
                 conflicts += req.avoid->vertex_conflicts(next, t) +

@@ -48,8 +48,9 @@ struct PathRequest {
 // `max_expansions` the search gives up and returns `fallback`, which must be a lower
 // bound itself (e.g. the plain distance): the result is always a lower bound on the
 // first arrival of any path that obeys the constraints.
-int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from, const ConstraintTable& constraints,
-                     const std::vector<int>& dist_to_target, long long max_expansions, int fallback);
+int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from,
+                     const ConstraintTable& constraints, const std::vector<int>& dist_to_target,
+                     long long max_expansions, int fallback);
 
 // Deadlines from the cells blocked for good (ranges to kForever: other agents' goals
 // that length constraints reserve). deadline[c] is the latest time the agent can be
@@ -61,7 +62,8 @@ int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from, 
 // problem from the goal: deadline[goal] is unbounded (unless the goal itself is
 // blocked), deadline[n] = min(until[n] - 1, max over neighbours c of deadline[c] - 1).
 inline constexpr int kNoDeadline = std::numeric_limits<int>::max();
-std::vector<int> deadlines(const Grid& grid, Cell goal, const std::vector<std::pair<Cell, int>>& blocks);
+std::vector<int> deadlines(const Grid& grid, Cell goal,
+                           const std::vector<std::pair<Cell, int>>& blocks);
 // The table's blocked-for-good cells, each once with its earliest time, sorted.
 std::vector<std::pair<Cell, int>> earliest_blocks(const ConstraintTable& table);
 

@@ -28,7 +28,8 @@ namespace {
     if (!children::die_with_parent(parent)) ::_exit(127);
     const int in = ::open("/dev/null", O_RDONLY);
     const int o = ::open(*out ? out : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = same_file ? o : ::open(*err ? err : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e =
+        same_file ? o : ::open(*err ? err : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (in < 0 || o < 0 || e < 0) ::_exit(127);
     ::dup2(in, 0);
     ::dup2(o, 1);
@@ -65,12 +66,16 @@ Outcome run(const Command& command) {
     const bool same_file = !out.empty() && out == err;
 
     const auto started = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    };
     std::fflush(nullptr);  // no buffered output written twice
     const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid == 0) exec_child(argv.data(), command.search_path, out.c_str(), err.c_str(), same_file, dir.c_str(), parent);
+    if (pid == 0)
+        exec_child(argv.data(), command.search_path, out.c_str(), err.c_str(), same_file,
+                   dir.c_str(), parent);
     ::setpgid(pid, pid);  // also here: no race with the child's own call
     children::add(-pid);  // if hocbs is stopped, the whole group goes with it
 
@@ -129,7 +134,8 @@ std::string shell_quote(const std::string& s) {
 
 std::string signal_name(int sig) {
     const char* name = ::strsignal(sig);
-    return "signal " + std::to_string(sig) + (name ? std::string(" (") + name + ")" : std::string());
+    return "signal " + std::to_string(sig) +
+           (name ? std::string(" (") + name + ")" : std::string());
 }
 
 }  // namespace hocbs::process

@@ -24,10 +24,10 @@ struct Command {
 };
 
 struct Outcome {
-    bool timed_out = false;   // killed at the deadline
-    bool signaled = false;    // ended by a signal (SIGKILL when timed out)
-    int code = 0;             // exit code, or the signal; 127: the program could not be run
-    double runtime_s = 0;     // wall clock, from fork to reaping
+    bool timed_out = false;           // killed at the deadline
+    bool signaled = false;            // ended by a signal (SIGKILL when timed out)
+    int code = 0;                     // exit code, or the signal; 127: the program could not be run
+    double runtime_s = 0;             // wall clock, from fork to reaping
     long long peak_memory_bytes = 0;  // the largest resident set of the program (wait4)
     bool exited_ok() const { return !timed_out && !signaled && code == 0; }
 };

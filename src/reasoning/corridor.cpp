@@ -10,7 +10,9 @@ namespace hocbs {
 
 namespace {
 
-bool in_chain(const Grid& grid, Cell v) { return grid.is_free(v) && grid.neighbours(v).size() == 2; }
+bool in_chain(const Grid& grid, Cell v) {
+    return grid.is_free(v) && grid.neighbours(v).size() == 2;
+}
 
 struct Chain {
     std::vector<Cell> cells;  // x_1 .. x_m in order
@@ -75,8 +77,8 @@ int index_in(const Chain& chain, Cell x) {  // 1..m, or 0 if not a chain cell
 // The target corridor of corridor.hpp with `holder`'s goal in `chain` and `passer`
 // crossing it toward the end `holder` last arrives from, if its split excludes both
 // current paths.
-std::optional<Corridor> target_corridor(SearchContext& ctx, CTNode& node, const Chain& chain, int passer,
-                                        int holder) {
+std::optional<Corridor> target_corridor(SearchContext& ctx, CTNode& node, const Chain& chain,
+                                        int passer, int holder) {
     const Instance& inst = ctx.instance();
     const Cell g = inst.goals[holder];
     const int j = index_in(chain, g);
@@ -109,8 +111,9 @@ std::optional<Corridor> target_corridor(SearchContext& ctx, CTNode& node, const 
     const int j_e = f_is_a ? m + 1 - j : j;
     const int h_start = index_in(chain, inst.starts[holder]);
     const bool starts_in_l = h_start > 0 && (f_is_a ? h_start > j : h_start < j);
-    const long long c = starts_in_l ? static_cast<long long>(ctx.earliest_arrival(node, holder, behind)) + 1
-                                    : static_cast<long long>(ctx.earliest_arrival(node, holder, e)) + j_e;
+    const long long c = starts_in_l
+                            ? static_cast<long long>(ctx.earliest_arrival(node, holder, behind)) + 1
+                            : static_cast<long long>(ctx.earliest_arrival(node, holder, e)) + j_e;
     const long long min_cost = std::min(c, t + k + 1);
     if (l >= min_cost) return std::nullopt;
     Corridor r;
@@ -148,7 +151,8 @@ bool set_ranges(SearchContext& ctx, CTNode& node, Corridor& r, Cell before_e1, C
     const long long b2 = ctx.earliest_arrival(node, r.a2, r.e0, before_e0);
     r.range1_end = static_cast<int>(std::min(b1 - 1, d2 + r.length));
     r.range2_end = static_cast<int>(std::min(b2 - 1, d1 + r.length));
-    return first_visit(node.path(r.a1), r.e1) <= r.range1_end && first_visit(node.path(r.a2), r.e0) <= r.range2_end;
+    return first_visit(node.path(r.a1), r.e1) <= r.range1_end &&
+           first_visit(node.path(r.a2), r.e0) <= r.range2_end;
 }
 
 // The pseudo-corridor of corridor.hpp (the corridor lemma with no chain cells, on
@@ -165,7 +169,8 @@ std::optional<Corridor> pseudo_corridor(SearchContext& ctx, CTNode& node, const 
     int last = t;
     if (c.type == ConflictType::kVertex) {
         // a1: x -> v -> y and a2: y -> v -> x around the vertex v at t (neither done).
-        if (static_cast<int>(p1.size()) <= t + 1 || static_cast<int>(p2.size()) <= t + 1) return std::nullopt;
+        if (static_cast<int>(p1.size()) <= t + 1 || static_cast<int>(p2.size()) <= t + 1)
+            return std::nullopt;
         const Cell v = c.u, x = p1[t - 1], y = p1[t + 1];
         if (x == v || y == v || x == y || p2[t - 1] != y || p2[t + 1] != x) return std::nullopt;
         e0 = v;
@@ -178,7 +183,8 @@ std::optional<Corridor> pseudo_corridor(SearchContext& ctx, CTNode& node, const 
     const Mdd& m1 = ctx.mdd(node, c.a1);
     const Mdd& m2 = ctx.mdd(node, c.a2);
     for (int s = t - 1; s <= last; ++s) {
-        if (!m1.singleton_at(cell_at(p1, s), s) || !m2.singleton_at(cell_at(p2, s), s)) return std::nullopt;
+        if (!m1.singleton_at(cell_at(p1, s), s) || !m2.singleton_at(cell_at(p2, s), s))
+            return std::nullopt;
     }
     Corridor r;
     r.a1 = c.a1;
@@ -210,7 +216,8 @@ std::optional<Corridor> chain_corridor(SearchContext& ctx, CTNode& node, const C
     // starts inside and has not left it enters "from" the end opposite its exit.
     auto ends_of = [&](const Path& p, int agent) -> std::pair<Cell, Cell> {
         auto [in, out] = crossing(p, c.t, *chain, horizon);
-        if (in == kNoCell && out != kNoCell && index_in(*chain, inst.starts[agent]) > 0) in = other_end(out);
+        if (in == kNoCell && out != kNoCell && index_in(*chain, inst.starts[agent]) > 0)
+            in = other_end(out);
         return {in, out};
     };
     const auto [in1, out1] = ends_of(p1, c.a1);
@@ -218,8 +225,8 @@ std::optional<Corridor> chain_corridor(SearchContext& ctx, CTNode& node, const C
     if (in1 == kNoCell || out1 == kNoCell || in1 == out1 || in2 != out1 || out2 != in1) {
         // Not two crossings the other way: perhaps one agent's goal is in the chain.
         for (const bool second_holds : {true, false}) {
-            if (std::optional<Corridor> r = target_corridor(ctx, node, *chain, second_holds ? c.a1 : c.a2,
-                                                            second_holds ? c.a2 : c.a1))
+            if (std::optional<Corridor> r = target_corridor(
+                    ctx, node, *chain, second_holds ? c.a1 : c.a2, second_holds ? c.a2 : c.a1))
                 return r;
         }
         return std::nullopt;
@@ -270,10 +277,11 @@ bool classify_corridor(SearchContext& ctx, CTNode& node, Conflict& c) {
     const Cell e0 = r->e0, e1 = r->e1;
     const int end1 = r->range1_end, end2 = r->range2_end;
     const int p = r->a1, h = r->a2;  // the conflict's agents, in the corridor's roles
-    const bool cut1 = ctx.mdd(node, p).every_path_hits([&](Cell v, int t) { return v == e1 && t <= end1; });
+    const bool cut1 =
+        ctx.mdd(node, p).every_path_hits([&](Cell v, int t) { return v == e1 && t <= end1; });
     // A target corridor's length child is below a_h's cost (else it is not used).
-    const bool cut2 = r->target ||
-                      ctx.mdd(node, h).every_path_hits([&](Cell v, int t) { return v == e0 && t <= end2; });
+    const bool cut2 = r->target || ctx.mdd(node, h).every_path_hits(
+                                       [&](Cell v, int t) { return v == e0 && t <= end2; });
     const ConflictClass cls = cut1 && cut2   ? ConflictClass::kCardinal
                               : cut1 || cut2 ? ConflictClass::kSemiCardinal
                                              : ConflictClass::kNonCardinal;
@@ -282,33 +290,46 @@ bool classify_corridor(SearchContext& ctx, CTNode& node, Conflict& c) {
 }
 
 const SplitRule& corridor_rule() {
-    static const SplitRule rule{
-        "corridor", RuleConflict::kVertex,
-        "corridor reasoning (Li et al., ICAPS 2020 / AIJ 2021), as proved in reasoning/corridor.hpp: "
-        "{range(a_1, e_{m+1}, [0, min(b_1 - 1, t_2 + L)])} | {range(a_2, e_0, [0, min(b_2 - 1, t_1 + L)])}",
-        {"corridor_no_double_violation", "corridor_split_complete", "corridor_split_loses_no_solution",
-         "corridor_split_excludes"},
-        true, {}, true};
+    static const SplitRule rule{"corridor",
+                                RuleConflict::kVertex,
+                                "corridor reasoning (Li et al., ICAPS 2020 / AIJ 2021), as proved "
+                                "in reasoning/corridor.hpp: "
+                                "{range(a_1, e_{m+1}, [0, min(b_1 - 1, t_2 + L)])} | {range(a_2, "
+                                "e_0, [0, min(b_2 - 1, t_1 + L)])}",
+                                {"corridor_no_double_violation", "corridor_split_complete",
+                                 "corridor_split_loses_no_solution", "corridor_split_excludes"},
+                                true,
+                                {},
+                                true};
     return rule;
 }
 
 const SplitRule& pseudo_corridor_rule() {
     static const SplitRule rule{
-        "pseudo_corridor", RuleConflict::kVertex,
-        "pseudo-corridor (CBSH2-RTC's name; the corridor lemma of reasoning/corridor.hpp with no chain "
-        "cells, L = 1): {range(a_1, e_1, [0, min(b_1 - 1, t_2 + 1)])} | {range(a_2, e_0, [0, min(b_2 - 1, t_1 + 1)])}",
-        {"pseudo_corridor_split_complete", "pseudo_corridor_split_explicit"}, true, {}, true};
+        "pseudo_corridor",
+        RuleConflict::kVertex,
+        "pseudo-corridor (CBSH2-RTC's name; the corridor lemma of reasoning/corridor.hpp with no "
+        "chain "
+        "cells, L = 1): {range(a_1, e_1, [0, min(b_1 - 1, t_2 + 1)])} | {range(a_2, e_0, [0, "
+        "min(b_2 - 1, t_1 + 1)])}",
+        {"pseudo_corridor_split_complete", "pseudo_corridor_split_explicit"},
+        true,
+        {},
+        true};
     return rule;
 }
 
 const SplitRule& target_corridor_rule() {
     static const SplitRule rule{
-        "target_corridor", RuleConflict::kVertex,
+        "target_corridor",
+        RuleConflict::kVertex,
         "target corridor (a goal inside the chain), as proved in reasoning/corridor.hpp: "
         "{range(a_p, f, [0, b - 1])} | {length(a_h) >= min(c, t + k + 1)}",
-        {"target_corridor_core", "target_corridor_split_complete", "target_corridor_split_loses_no_solution",
-         "target_corridor_split_excludes"},
-        true, {}, true};
+        {"target_corridor_core", "target_corridor_split_complete",
+         "target_corridor_split_loses_no_solution", "target_corridor_split_excludes"},
+        true,
+        {},
+        true};
     return rule;
 }
 
@@ -325,7 +346,8 @@ Split split_corridor(const Corridor& r) {
     }
     w.agents = {{"a1", r.a1}, {"a2", r.a2}};
     return {r.pseudo ? &pseudo_corridor_rule() : &corridor_rule(),
-            {{Constraint::range(r.a1, r.e1, 0, r.range1_end)}, {Constraint::range(r.a2, r.e0, 0, r.range2_end)}},
+            {{Constraint::range(r.a1, r.e1, 0, r.range1_end)},
+             {Constraint::range(r.a2, r.e0, 0, r.range2_end)}},
             std::move(w)};
 }
 

@@ -81,10 +81,10 @@ struct Corridor {
     int a1 = -1;  // crosses from e0 to e1 (the conflict's a1)
     int a2 = -1;  // crosses from e1 to e0
     Cell e0 = kNoCell;
-    Cell e1 = kNoCell;  // e_{m+1}
-    int length = 0;     // L = m + 1
-    int range1_end = 0; // a1 kept off e1 during [0, range1_end]
-    int range2_end = 0; // a2 kept off e0 during [0, range2_end]
+    Cell e1 = kNoCell;   // e_{m+1}
+    int length = 0;      // L = m + 1
+    int range1_end = 0;  // a1 kept off e1 during [0, range1_end]
+    int range2_end = 0;  // a2 kept off e0 during [0, range2_end]
     // A target corridor (a2's goal inside the chain): children {a1 off e1 during
     // [0, range1_end]} | {a2's cost >= min_cost2}; e0 is then a2's goal.
     bool target = false;
@@ -104,7 +104,7 @@ std::optional<Corridor> find_corridor(SearchContext& ctx, CTNode& node, const Co
 // range); returns whether it did.
 bool classify_corridor(SearchContext& ctx, CTNode& node, Conflict& c);
 
-const SplitRule& corridor_rule();  // "corridor": the two range children above
+const SplitRule& corridor_rule();         // "corridor": the two range children above
 const SplitRule& target_corridor_rule();  // "target_corridor": range | length, above
 const SplitRule& pseudo_corridor_rule();  // "pseudo_corridor": the corridor split with L = 1
 

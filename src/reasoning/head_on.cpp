@@ -41,7 +41,8 @@ bool head_on_for_agent(SearchContext& ctx, CTNode& node, const Conflict& c) {
     if (c.type == ConflictType::kVertex) {
         if (c.t < 1) return false;
         v_pre = cell_at(node.path(c.a1), c.t - 1);
-        if (!mdd_i.singleton_at(v_pre, c.t - 1) || !mdd_j.singleton_at(v_pre, c.t + 1)) return false;
+        if (!mdd_i.singleton_at(v_pre, c.t - 1) || !mdd_j.singleton_at(v_pre, c.t + 1))
+            return false;
     }
     // (3) With the two constraints, a_i's path is longer than l + 1. Section 3.3: an
     // agent without constraints on a 4-neighbour grid satisfies (3) whenever (1) and
@@ -93,7 +94,9 @@ Conflict theorem1_predicted_conflict(const Conflict& c, Cell v_pre) {
 
 const SplitRule& semi_head_on_edge_rule() {
     static const SplitRule rule{
-        "semi_head_on_edge", RuleConflict::kEdge, "Lemma 1 (Section 4.1)",
+        "semi_head_on_edge",
+        RuleConflict::kEdge,
+        "Lemma 1 (Section 4.1)",
         {"lemma1_semi_head_on_edge_as_printed", "semi_head_on_edge_split_complete",
          "semi_head_on_edge_split_excludes"},
         true,
@@ -104,54 +107,69 @@ const SplitRule& semi_head_on_edge_rule() {
 }
 
 const SplitRule& head_on_edge_rule() {
-    static const SplitRule rule{
-        "head_on_edge", RuleConflict::kEdge, "Lemma 2 (Section 4.2)",
-        {"lemma2_head_on_edge_as_printed", "head_on_edge_split_complete", "head_on_edge_split_excludes"},
-        true,
-        {{edge(A::kAi, C::kU, C::kV, 0), edge(A::kAi, C::kU, C::kV, 1)},
-         {edge(A::kAj, C::kV, C::kU, 0), edge(A::kAj, C::kV, C::kU, 1)}},
-        true};
+    static const SplitRule rule{"head_on_edge",
+                                RuleConflict::kEdge,
+                                "Lemma 2 (Section 4.2)",
+                                {"lemma2_head_on_edge_as_printed", "head_on_edge_split_complete",
+                                 "head_on_edge_split_excludes"},
+                                true,
+                                {{edge(A::kAi, C::kU, C::kV, 0), edge(A::kAi, C::kU, C::kV, 1)},
+                                 {edge(A::kAj, C::kV, C::kU, 0), edge(A::kAj, C::kV, C::kU, 1)}},
+                                true};
     return rule;
 }
 
 namespace {
 // The children of Section 4.3, named as in the text.
-std::vector<ConstraintPattern> n_i1() { return {vertex(A::kAi, C::kV, 0), edge(A::kAi, C::kVPre, C::kV, 1)}; }
+std::vector<ConstraintPattern> n_i1() {
+    return {vertex(A::kAi, C::kV, 0), edge(A::kAi, C::kVPre, C::kV, 1)};
+}
 std::vector<ConstraintPattern> n_i2() {
     return {vertex(A::kAi, C::kV, 0), edge(A::kAj, C::kV, C::kVPre, 1), vertex(A::kAj, C::kV, 1)};
 }
 std::vector<ConstraintPattern> n_j() { return {vertex(A::kAj, C::kV, 0)}; }
-std::vector<ConstraintPattern> n_j1() { return {vertex(A::kAj, C::kV, 0), edge(A::kAj, C::kVPost, C::kV, 1)}; }
+std::vector<ConstraintPattern> n_j1() {
+    return {vertex(A::kAj, C::kV, 0), edge(A::kAj, C::kVPost, C::kV, 1)};
+}
 std::vector<ConstraintPattern> n_j2() {
     return {vertex(A::kAj, C::kV, 0), edge(A::kAi, C::kV, C::kVPost, 1), vertex(A::kAi, C::kV, 1)};
 }
 }  // namespace
 
 const SplitRule& semi_head_on_vertex_rule() {
-    static const SplitRule rule{"semi_head_on_vertex", RuleConflict::kVertex,
-                                "Lemma 3 (Section 4.3)",
-                                {"lemma3_semi_head_on_vertex_as_printed", "semi_head_on_vertex_split_complete",
-                                 "semi_head_on_vertex_split_excludes"},
-                                true, {n_i1(), n_i2(), n_j()}, true};
+    static const SplitRule rule{
+        "semi_head_on_vertex",
+        RuleConflict::kVertex,
+        "Lemma 3 (Section 4.3)",
+        {"lemma3_semi_head_on_vertex_as_printed", "semi_head_on_vertex_split_complete",
+         "semi_head_on_vertex_split_excludes"},
+        true,
+        {n_i1(), n_i2(), n_j()},
+        true};
     return rule;
 }
 
 const SplitRule& head_on_vertex_rule() {
-    static const SplitRule rule{"head_on_vertex", RuleConflict::kVertex,
+    static const SplitRule rule{"head_on_vertex",
+                                RuleConflict::kVertex,
                                 "Lemma 4 corrected (C_3 with v_pre, as the Section 4.3 text)",
                                 {"lemma4_head_on_vertex_corrected", "head_on_vertex_split_complete",
                                  "head_on_vertex_split_excludes"},
-                                true, {n_i1(), n_i2(), n_j1(), n_j2()}, true};
+                                true,
+                                {n_i1(), n_i2(), n_j1(), n_j2()},
+                                true};
     return rule;
 }
 
 const SplitRule& head_on_vertex_as_printed_rule() {
     static const SplitRule rule{
-        "unsafe_head_on_vertex_as_printed", RuleConflict::kVertex,
+        "unsafe_head_on_vertex_as_printed",
+        RuleConflict::kVertex,
         "Lemma 4 exactly as printed (C_3 with v_post)",
         {"lemma4_head_on_vertex_as_printed_false", "head_on_vertex_split_as_printed_incomplete"},
         false,
-        {n_i1(), n_j1(),
+        {n_i1(),
+         n_j1(),
          {vertex(A::kAi, C::kV, 0), edge(A::kAj, C::kV, C::kVPost, 1), vertex(A::kAj, C::kV, 1)},
          n_j2()}};
     return rule;
@@ -172,7 +190,8 @@ const SplitRule& semi_head_on_vertex_without_additional_rule() {
     static const SplitRule rule{"unsafe_semi_head_on_vertex_without_additional_node",
                                 RuleConflict::kVertex,
                                 "the paper's last sentence, semi-head-on case: no N_i2",
-                                {"semi_head_on_vertex_without_additional_loses_solution"}, false,
+                                {"semi_head_on_vertex_without_additional_loses_solution"},
+                                false,
                                 {n_i1(), n_j()}};
     return rule;
 }
@@ -203,17 +222,20 @@ Split split_head_on_vertex(const Conflict& c, Cell v_pre, Cell v_post) {
     return {&rule, instantiate(rule, b), witness_of(rule, b)};
 }
 
-std::optional<Split> head_on_split(const SearchContext& ctx, const CTNode& node, const Conflict& c) {
+std::optional<Split> head_on_split(const SearchContext& ctx, const CTNode& node,
+                                   const Conflict& c) {
     if (c.cls != ConflictClass::kHeadOn && c.cls != ConflictClass::kSemiHeadOn) return std::nullopt;
     const bool both = c.cls == ConflictClass::kHeadOn;
-    if (c.type == ConflictType::kEdge) return both ? split_head_on_edge(c) : split_semi_head_on_edge(c);
+    if (c.type == ConflictType::kEdge)
+        return both ? split_head_on_edge(c) : split_semi_head_on_edge(c);
     const Cell v_pre = cell_at(node.path(c.a1), c.t - 1);
     const Cell v_post = cell_at(node.path(c.a2), c.t - 1);
     const SplitBinding b = bind(c, v_pre, v_post);
     switch (ctx.config().unsafe) {
         case UnsafeSplit::kHeadOnVertexAsPrinted:
             if (both)
-                return Split{&head_on_vertex_as_printed_rule(), instantiate(head_on_vertex_as_printed_rule(), b),
+                return Split{&head_on_vertex_as_printed_rule(),
+                             instantiate(head_on_vertex_as_printed_rule(), b),
                              witness_of(head_on_vertex_as_printed_rule(), b)};
             break;
         case UnsafeSplit::kVertexWithoutAdditionalNodes: {
@@ -221,9 +243,11 @@ std::optional<Split> head_on_split(const SearchContext& ctx, const CTNode& node,
                                          : semi_head_on_vertex_without_additional_rule();
             return Split{&rule, instantiate(rule, b), witness_of(rule, b)};
         }
-        default: break;
+        default:
+            break;
     }
-    return both ? split_head_on_vertex(c, v_pre, v_post) : split_semi_head_on_vertex(c, v_pre, v_post);
+    return both ? split_head_on_vertex(c, v_pre, v_post)
+                : split_semi_head_on_vertex(c, v_pre, v_post);
 }
 
 }  // namespace hocbs

@@ -42,8 +42,8 @@ const SplitRule& head_on_edge_rule();         // Lemma 2
 const SplitRule& semi_head_on_vertex_rule();  // Lemma 3
 const SplitRule& head_on_vertex_rule();       // Lemma 4, corrected (= the Section 4 text)
 // Unsafe reproductions (never the default; see SolverConfig::unsafe):
-const SplitRule& head_on_vertex_as_printed_rule();           // Lemma 4's C_3 as printed
-const SplitRule& head_on_vertex_without_additional_rule();   // no N_i2, N_j2
+const SplitRule& head_on_vertex_as_printed_rule();               // Lemma 4's C_3 as printed
+const SplitRule& head_on_vertex_without_additional_rule();       // no N_i2, N_j2
 const SplitRule& semi_head_on_vertex_without_additional_rule();  // no N_i2
 
 // Semi-head-on edge conflict, head-on for a_i: {<a_i,u,v,t>, <a_i,u,t>} | {<a_j,v,u,t>}.

@@ -21,7 +21,8 @@ constexpr std::size_t kMaxCandidates = 6;
 
 // Singletons of `mdd` on the Manhattan-optimal stretch of `path` that ends at (v, t):
 // entrances (before t, walking back while every step approaches v).
-std::vector<Candidate> entrances(const Grid& grid, const Path& path, const Mdd& mdd, Cell v, int t) {
+std::vector<Candidate> entrances(const Grid& grid, const Path& path, const Mdd& mdd, Cell v,
+                                 int t) {
     std::vector<Candidate> out;
     for (int j = t; j >= 0; --j) {
         if (grid.manhattan(cell_at(path, j), v) != t - j) break;
@@ -55,11 +56,13 @@ struct BarrierCells {
         const Point from = grid.point(b.cell), to = grid.point(b.cell2);
         const int dx = (from.x > to.x) - (from.x < to.x), dy = (from.y > to.y) - (from.y < to.y);
         const int len = std::abs(from.x - to.x) + std::abs(from.y - to.y);
-        for (int d = 0; d <= len && t_end - d >= 0; ++d) cells.push_back(grid.cell(to.x + d * dx, to.y + d * dy));
+        for (int d = 0; d <= len && t_end - d >= 0; ++d)
+            cells.push_back(grid.cell(to.x + d * dx, to.y + d * dy));
     }
     bool forbids(Cell v, int t) const {
         const int d = t_end - t;
-        return d >= 0 && d < static_cast<int>(cells.size()) && cells[static_cast<std::size_t>(d)] == v;
+        return d >= 0 && d < static_cast<int>(cells.size()) &&
+               cells[static_cast<std::size_t>(d)] == v;
     }
 };
 
@@ -86,13 +89,15 @@ struct Segment {
     Point ps, pg;
 };
 
-std::vector<Segment> segments(const Grid& grid, const std::vector<Candidate>& S, const std::vector<Candidate>& G) {
+std::vector<Segment> segments(const Grid& grid, const std::vector<Candidate>& S,
+                              const std::vector<Candidate>& G) {
     std::vector<Segment> out;
     for (const Candidate& s : S) {
         const Point ps = grid.point(s.cell);
         for (const Candidate& g : G) {
             const Point pg = grid.point(g.cell);
-            if (std::abs(ps.x - pg.x) + std::abs(ps.y - pg.y) == g.t - s.t) out.push_back({s, g, ps, pg});
+            if (std::abs(ps.x - pg.x) + std::abs(ps.y - pg.y) == g.t - s.t)
+                out.push_back({s, g, ps, pg});
         }
     }
     return out;
@@ -174,7 +179,8 @@ std::optional<Rectangle> make_rectangle(const Grid& grid, int a1, int a2, const 
 // no ring cell on the wrong side (below R for the column crosser, left of R for the
 // row crosser) can it be in step? `from_start` are its distances from its start, the
 // earliest times it can be anywhere.
-bool on_schedule(const Grid& grid, const std::vector<int>& from_start, const Frame& f, bool horizontal) {
+bool on_schedule(const Grid& grid, const std::vector<int>& from_start, const Frame& f,
+                 bool horizontal) {
     for (int y = f.Rs.y - 1; y <= f.Rg.y + 1; ++y) {
         const bool in_y = f.Rs.y <= y && y <= f.Rg.y;
         for (int x = f.Rs.x - 1; x <= f.Rg.x + 1; ++x) {
@@ -185,7 +191,8 @@ bool on_schedule(const Grid& grid, const std::vector<int>& from_start, const Fra
             const long long earliest = from_start[grid.cell(q)];
             const long long in_step = static_cast<long long>(f.c) + x + y;
             if (earliest < in_step) return false;
-            const bool wrong_side = horizontal ? (y == f.Rs.y - 1 && in_x) : (x == f.Rs.x - 1 && in_y);
+            const bool wrong_side =
+                horizontal ? (y == f.Rs.y - 1 && in_x) : (x == f.Rs.x - 1 && in_y);
             if (wrong_side && earliest <= in_step) return false;
         }
     }
@@ -216,7 +223,8 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
     for (const Segment& seg1 : segs1)
         for (const Segment& seg2 : segs2) {
             Frame frame;
-            std::optional<Rectangle> r = make_rectangle(grid, c.a1, c.a2, seg1, seg2, cardinal_only, frame);
+            std::optional<Rectangle> r =
+                make_rectangle(grid, c.a1, c.a2, seg1, seg2, cardinal_only, frame);
             // A one-cell box is just the vertex conflict itself. Both barriers must cut
             // the current paths (so that each child excludes them).
             if (!r || r->area <= 1) continue;
@@ -250,11 +258,15 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
     };
     for (auto& [r, frame] : boxes) {
         const bool h1 = frame.a1_horizontal;
-        r.guard1 = r.ts1 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a1), frame, h1);
-        r.guard2 = r.ts2 > 0 && !unguarded && !on_schedule(grid, ctx.distances_from_start(c.a2), frame, !h1);
+        r.guard1 = r.ts1 > 0 && !unguarded &&
+                   !on_schedule(grid, ctx.distances_from_start(c.a1), frame, h1);
+        r.guard2 = r.ts2 > 0 && !unguarded &&
+                   !on_schedule(grid, ctx.distances_from_start(c.a2), frame, !h1);
         if ((r.guard1 || r.guard2) && !late) continue;
         const int cut = int{cuts(m1, r.barrier1)} + int{cuts(m2, r.barrier2)};
-        r.cls = cut == 2 ? ConflictClass::kCardinal : cut == 1 ? ConflictClass::kSemiCardinal : ConflictClass::kNonCardinal;
+        r.cls = cut == 2   ? ConflictClass::kCardinal
+                : cut == 1 ? ConflictClass::kSemiCardinal
+                           : ConflictClass::kNonCardinal;
         // A guarded split is used for cardinal boxes only (then all its children raise
         // a cost: the entrances are MDD singletons).
         if ((r.guard1 || r.guard2) && r.cls != ConflictClass::kCardinal) continue;
@@ -274,7 +286,8 @@ bool classify_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
     // cost; a rectangle is only better when it splits in two as well. (The unsafe
     // reproduction always splits in two.)
     // Nor is a rectangle of a lower class than the conflict.
-    if (c.cls == ConflictClass::kCardinal && (r->num_children() > 2 || r->cls != ConflictClass::kCardinal))
+    if (c.cls == ConflictClass::kCardinal &&
+        (r->num_children() > 2 || r->cls != ConflictClass::kCardinal))
         return false;
     c.kind = ConflictKind::kRectangle;
     c.cls = r->cls;
@@ -283,28 +296,38 @@ bool classify_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
 
 const SplitRule& rectangle_rule() {
     static const SplitRule rule{
-        "rectangle", RuleConflict::kVertex,
-        "rectangle reasoning with MDD entrances/exits (Li et al., AAAI 2019 / AIJ 2021), both agents on "
+        "rectangle",
+        RuleConflict::kVertex,
+        "rectangle reasoning with MDD entrances/exits (Li et al., AAAI 2019 / AIJ 2021), both "
+        "agents on "
         "schedule: {B_1} | {B_2}",
         {"rectangle_core", "rectangle_split_complete", "rectangle_split_loses_no_solution",
          "rectangle_barrier_h_excludes", "rectangle_barrier_w_excludes"},
-        true, {}, true};
+        true,
+        {},
+        true};
     return rule;
 }
 
 const SplitRule& rectangle_guarded_rule() {
     static const SplitRule rule{
-        "rectangle_guarded", RuleConflict::kVertex,
-        "rectangle reasoning, a late entrance off schedule guarded (!rect-late): {B_1, at(a_1,s_1)} | "
+        "rectangle_guarded",
+        RuleConflict::kVertex,
+        "rectangle reasoning, a late entrance off schedule guarded (!rect-late): {B_1, "
+        "at(a_1,s_1)} | "
         "{B_2, at(a_2,s_2)} | {not at(a_1,s_1)} | {not at(a_2,s_2)} (not proved in Coq)",
-        {}, true, {}, false};
+        {},
+        true,
+        {},
+        false};
     return rule;
 }
 
 Split split_rectangle(const Rectangle& r) {
     Split split{r.guard1 || r.guard2 ? &rectangle_guarded_rule() : &rectangle_rule(), {}, {}};
-    split.witness.agents = {{"h", r.a1_crosses_columns ? r.a1 : r.a2}, {"w", r.a1_crosses_columns ? r.a2 : r.a1}};
-    split.witness.numbers = {{"sx", r.sx}, {"sy", r.sy}, {"c", r.c}, {"x0", r.x0},
+    split.witness.agents = {{"h", r.a1_crosses_columns ? r.a1 : r.a2},
+                            {"w", r.a1_crosses_columns ? r.a2 : r.a1}};
+    split.witness.numbers = {{"sx", r.sx}, {"sy", r.sy}, {"c", r.c},  {"x0", r.x0},
                              {"x1", r.x1}, {"y0", r.y0}, {"y1", r.y1}};
     std::vector<Constraint> first{r.barrier1};
     if (r.guard1) first.push_back(Constraint::positive(r.a1, r.s1, r.ts1));
@@ -318,9 +341,13 @@ Split split_rectangle(const Rectangle& r) {
 }
 
 const SplitRule& rectangle_unguarded_rule() {
-    static const SplitRule rule{"unsafe_rectangle_unguarded", RuleConflict::kVertex,
-                                "rectangle split {B_1} | {B_2} without the entrance guard (unsafe reproduction)",
-                                {"rectangle_needs_wrong_side_condition"}, false, {}};
+    static const SplitRule rule{
+        "unsafe_rectangle_unguarded",
+        RuleConflict::kVertex,
+        "rectangle split {B_1} | {B_2} without the entrance guard (unsafe reproduction)",
+        {"rectangle_needs_wrong_side_condition"},
+        false,
+        {}};
     return rule;
 }
 
@@ -328,7 +355,9 @@ Split split_rectangle(SearchContext& ctx, CTNode& node, const Conflict& c) {
     const std::optional<Rectangle> r = find_rectangle(ctx, node, c);
     assert(r);
     if (ctx.config().unsafe == UnsafeSplit::kRectangleUnguarded)
-        return {&rectangle_unguarded_rule(), {{r->barrier1}, {r->barrier2}}, split_rectangle(*r).witness};
+        return {&rectangle_unguarded_rule(),
+                {{r->barrier1}, {r->barrier2}},
+                split_rectangle(*r).witness};
     if (r->guard1 || r->guard2) {
         ++ctx.stats().rectangle_late_guarded;
     } else if (r->ts1 > 0 || r->ts2 > 0) {

@@ -31,18 +31,23 @@ bool classify_target(SearchContext& ctx, CTNode& node, Conflict& c) {
     // a1 kept off a2's goal at every time >= t.
     const Cell goal = c.u;
     const int t = c.t;
-    const bool a1_cut = ctx.mdd(node, c.a1).every_path_hits(
-        [goal, t](Cell v, int time) { return v == goal && time >= t; });
+    const bool a1_cut = ctx.mdd(node, c.a1).every_path_hits([goal, t](Cell v, int time) {
+        return v == goal && time >= t;
+    });
     if (a1_cut && c.cls < ConflictClass::kCardinal) c.cls = ConflictClass::kCardinal;
     if (!a1_cut && c.cls < ConflictClass::kSemiCardinal) c.cls = ConflictClass::kSemiCardinal;
     return true;
 }
 
 const SplitRule& target_rule() {
-    static const SplitRule rule{"target", RuleConflict::kVertex,
-                                "target reasoning (Li et al., AIJ 2021): {length(a_j) > t} | {length(a_j) <= t}",
-                                {"target_split_complete", "target_split_loses_no_solution", "target_split_excludes"},
-                                true, {}, true};
+    static const SplitRule rule{
+        "target",
+        RuleConflict::kVertex,
+        "target reasoning (Li et al., AIJ 2021): {length(a_j) > t} | {length(a_j) <= t}",
+        {"target_split_complete", "target_split_loses_no_solution", "target_split_excludes"},
+        true,
+        {},
+        true};
     return rule;
 }
 
@@ -52,7 +57,8 @@ Split split_target(const SearchContext& ctx, const Conflict& c) {
     SplitWitness w;
     w.agents = {{"ai", c.a1}, {"aj", c.a2}};
     w.numbers = {{"t", c.t}};
-    return {&target_rule(), {{Constraint::length_min(c.a2, goal, c.t)}, {Constraint::length_max(c.a2, goal, c.t)}},
+    return {&target_rule(),
+            {{Constraint::length_min(c.a2, goal, c.t)}, {Constraint::length_max(c.a2, goal, c.t)}},
             std::move(w)};
 }
 

@@ -30,15 +30,27 @@ std::string xml_escape(const std::string& s) {
     out.reserve(s.size());
     for (char c : s) {
         switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            case '\'':
+                out += "&apos;";
+                break;
             default:
                 // Control characters other than tab/newline are not allowed in XML 1.0.
-                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') out += ' ';
-                else out += c;
+                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n')
+                    out += ' ';
+                else
+                    out += c;
         }
     }
     return out;
@@ -180,12 +192,36 @@ std::string agent_colour(std::size_t i) {
     const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
     double r = v, g = t, b = p;
     switch (sector) {
-        case 0: r = v; g = t; b = p; break;
-        case 1: r = q; g = v; b = p; break;
-        case 2: r = p; g = v; b = t; break;
-        case 3: r = p; g = q; b = v; break;
-        case 4: r = t; g = p; b = v; break;
-        default: r = v; g = p; b = q; break;
+        case 0:
+            r = v;
+            g = t;
+            b = p;
+            break;
+        case 1:
+            r = q;
+            g = v;
+            b = p;
+            break;
+        case 2:
+            r = p;
+            g = v;
+            b = t;
+            break;
+        case 3:
+            r = p;
+            g = q;
+            b = v;
+            break;
+        case 4:
+            r = t;
+            g = p;
+            b = v;
+            break;
+        default:
+            r = v;
+            g = p;
+            b = q;
+            break;
     }
     char buf[8];
     std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::lround(r * 255)),
@@ -221,9 +257,8 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
                        const std::vector<SvgMark>& marks, const SvgOptions& options) {
     const Grid& grid = inst.grid;
     const int W = grid.width(), H = grid.height();
-    const double px = options.cell_pixels > 0
-                          ? options.cell_pixels
-                          : std::clamp(800.0 / std::max(W, H), 2.0, 32.0);
+    const double px = options.cell_pixels > 0 ? options.cell_pixels
+                                              : std::clamp(800.0 / std::max(W, H), 2.0, 32.0);
     const double unit = 1.0 / px;  // one pixel in cell units
     const double margin = 6 * unit;
     const double font_px = 12;
@@ -237,7 +272,8 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
 
     // Footer text: the title, then the marks' messages.
     const double width_px = W * px + 12;
-    const std::size_t chars = std::max<std::size_t>(12, static_cast<std::size_t>(width_px / (0.56 * font_px)));
+    const std::size_t chars =
+        std::max<std::size_t>(12, static_cast<std::size_t>(width_px / (0.56 * font_px)));
     std::vector<std::pair<std::string, bool>> footer;  // line, is a violation
     for (const std::string& l : wrap(options.title, chars)) footer.emplace_back(l, false);
     const std::size_t listed = std::min<std::size_t>(marks.size(), 3);
@@ -267,13 +303,13 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
     out.reserve(4096 + static_cast<std::size_t>(W) * H / 4 + paths.size() * 256);
     out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
-           num(std::round(vw * px)) + "\" height=\"" + num(std::round(vh * px)) +
-           "\" viewBox=\"" + num(vx) + " " + num(vy) + " " + num(vw) + " " + num(vh) +
+           num(std::round(vw * px)) + "\" height=\"" + num(std::round(vh * px)) + "\" viewBox=\"" +
+           num(vx) + " " + num(vy) + " " + num(vw) + " " + num(vh) +
            "\" font-family=\"DejaVu Sans, Verdana, sans-serif\" font-size=\"" + num(font) + "\">\n";
-    out += "<title>" + xml_escape(options.title.empty() ? "hocbs plan" : options.title) +
-           "</title>\n";
-    out += "<rect x=\"" + num(vx) + "\" y=\"" + num(vy) + "\" width=\"" + num(vw) +
-           "\" height=\"" + num(vh) + "\" fill=\"#ffffff\"/>\n";
+    out +=
+        "<title>" + xml_escape(options.title.empty() ? "hocbs plan" : options.title) + "</title>\n";
+    out += "<rect x=\"" + num(vx) + "\" y=\"" + num(vy) + "\" width=\"" + num(vw) + "\" height=\"" +
+           num(vh) + "\" fill=\"#ffffff\"/>\n";
     out += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(W) + "\" height=\"" +
            std::to_string(H) + "\" fill=\"#f3f3f0\"/>\n";
     if (px >= 8) {  // cell grid lines, only where cells are big enough to see them
@@ -333,9 +369,8 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
             out += "<g><title>" + xml_escape(mark.message) + "</title>\n";
             for (const Point c : mark.cells) {
                 const double x = c.x + 0.5 - mark_s / 2, y = c.y + 0.5 - mark_s / 2;
-                const std::string geometry = "x=\"" + num(x) + "\" y=\"" + num(y) +
-                                             "\" width=\"" + num(mark_s) + "\" height=\"" +
-                                             num(mark_s) + "\"";
+                const std::string geometry = "x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" +
+                                             num(mark_s) + "\" height=\"" + num(mark_s) + "\"";
                 out += "<rect " + geometry + " fill=\"none\"/>\n";
                 if (now) {
                     out += "<rect " + geometry + " fill=\"#ff2020\" fill-opacity=\"0.45\"";
@@ -347,8 +382,8 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
                 out += "<text x=\"" + num(c.x + 0.5 + mark_s / 2 + 2 * unit) + "\" y=\"" +
                        num(c.y + 0.5 - mark_s / 2) +
                        "\" dominant-baseline=\"hanging\" fill=\"#d00000\" stroke=\"#ffffff\" "
-                       "stroke-width=\"" + num(2 * unit) +
-                       "\" paint-order=\"stroke\" font-weight=\"bold\">t=" +
+                       "stroke-width=\"" +
+                       num(2 * unit) + "\" paint-order=\"stroke\" font-weight=\"bold\">t=" +
                        std::to_string(*mark.time) + "</text>\n";
             }
             out += "</g>\n";
@@ -358,14 +393,16 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
 
     // The agents themselves: at one time, or moving.
     if ((animate || at_time) && !paths.empty()) {
-        out += "<g id=\"agents\" transform=\"translate(0.5 0.5)\" stroke=\"#ffffff\" "
-               "stroke-width=\"" + num(agent_w) + "\">\n";
+        out +=
+            "<g id=\"agents\" transform=\"translate(0.5 0.5)\" stroke=\"#ffffff\" "
+            "stroke-width=\"" +
+            num(agent_w) + "\">\n";
         for (std::size_t i = 0; i < paths.size(); ++i) {
             if (paths[i].empty()) continue;
             const Point p0 = at(paths[i], at_time ? *options.time : 0);
             out += "<circle r=\"" + num(agent_r) + "\" fill=\"" + agent_colour(i) +
-                   "\" transform=\"translate(" + std::to_string(p0.x) + " " +
-                   std::to_string(p0.y) + ")\"";
+                   "\" transform=\"translate(" + std::to_string(p0.x) + " " + std::to_string(p0.y) +
+                   ")\"";
             if (!animate) {
                 out += "/>\n";
                 continue;
@@ -387,9 +424,11 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
             }
             times += ";1";
             values += ";" + std::to_string(p[last].x) + " " + std::to_string(p[last].y);
-            out += "><animateTransform attributeName=\"transform\" type=\"translate\" "
-                   "calcMode=\"linear\" dur=\"" + dur + "\" repeatCount=\"indefinite\" keyTimes=\"" +
-                   times + "\" values=\"" + values + "\"/></circle>\n";
+            out +=
+                "><animateTransform attributeName=\"transform\" type=\"translate\" "
+                "calcMode=\"linear\" dur=\"" +
+                dur + "\" repeatCount=\"indefinite\" keyTimes=\"" + times + "\" values=\"" +
+                values + "\"/></circle>\n";
         }
         out += "</g>\n";
     }
@@ -405,8 +444,8 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
             for (int t = 0; t <= horizon; ++t) {
                 const double from = t == 0 ? 0.0 : t / cycle_steps;
                 const double to = t == horizon ? 1.0 : (t + 1) / cycle_steps;
-                out += "<text " + pos + (t == 0 ? "" : " visibility=\"hidden\"") + ">t = " +
-                       std::to_string(t) + " / " + std::to_string(horizon) +
+                out += "<text " + pos + (t == 0 ? "" : " visibility=\"hidden\"") +
+                       ">t = " + std::to_string(t) + " / " + std::to_string(horizon) +
                        visibility_animation(from, to, dur) + "</text>\n";
             }
         }

@@ -31,7 +31,7 @@ struct SvgOptions {
     double seconds_per_step = 0.4;  // animation speed
     // Pixels per cell; 0 picks one so that the longer side is about 800 px (2 to 32).
     double cell_pixels = 0;
-    std::string title;  // first footer line, e.g. "corridor-pocket.map, 2 agents"
+    std::string title;           // first footer line, e.g. "corridor-pocket.map, 2 agents"
     std::size_t max_marks = 20;  // more marks are counted in the footer, not drawn
 };
 

@@ -5,11 +5,11 @@
 // unsafe variants and the optimality-claim audit.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include "audit/campaign.hpp"
 #include "audit/claim.hpp"
@@ -25,7 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Instance parse_instance(const std::string& rows_text, std::vector<Point> starts, std::vector<Point> goals) {
+Instance parse_instance(const std::string& rows_text, std::vector<Point> starts,
+                        std::vector<Point> goals) {
     std::string map = "type octile\nheight ", row;
     std::vector<std::string> rows;
     std::istringstream in(rows_text);
@@ -81,7 +82,8 @@ TEST_CASE("audit generators: seeded, deterministic, well-formed and within the l
         REQUIRE(a.instance.starts == b.instance.starts);
         REQUIRE(a.instance.goals == b.instance.goals);
         const Instance& inst = a.instance;
-        INFO("case " << i << " (" << to_string(a.kind) << ")\n" << map_text(inst) << scen_text(inst, "x.map"));
+        INFO("case " << i << " (" << to_string(a.kind) << ")\n"
+                     << map_text(inst) << scen_text(inst, "x.map"));
         CHECK(inst.structural_problem() == "");
         CHECK(inst.num_agents() >= 1);
         CHECK(inst.num_agents() <= 5);
@@ -93,7 +95,8 @@ TEST_CASE("audit generators: seeded, deterministic, well-formed and within the l
             CHECK(inst.grid.width() <= 6);
             CHECK(inst.grid.height() <= 6);
         }
-        if (a.kind == TinyKind::kInfeasible) CHECK(run_oracle(inst).status == mapfv::OracleStatus::infeasible);
+        if (a.kind == TinyKind::kInfeasible)
+            CHECK(run_oracle(inst).status == mapfv::OracleStatus::infeasible);
     }
     // All three kinds occur, and the seed matters.
     std::set<TinyKind> kinds;
@@ -111,7 +114,8 @@ TEST_CASE("audit generators: seeded, deterministic, well-formed and within the l
 }
 
 TEST_CASE("audit shrinking: candidates are smaller and well-formed; shrink keeps a failing one") {
-    const Instance inst = parse_instance("....\n.@..\n....", {{0, 0}, {3, 0}, {0, 2}}, {{3, 2}, {0, 0}, {2, 0}});
+    const Instance inst =
+        parse_instance("....\n.@..\n....", {{0, 0}, {3, 0}, {0, 2}}, {{3, 2}, {0, 0}, {2, 0}});
     const InstanceSize size = size_of(inst);
     const std::vector<Instance> candidates = shrink_candidates(inst);
     CHECK(candidates.size() > 10);
@@ -119,8 +123,8 @@ TEST_CASE("audit shrinking: candidates are smaller and well-formed; shrink keeps
         CHECK(c.structural_problem() == "");
         CHECK(size_of(c) < size);
     }
-    // "Fails" while two agents still cannot be at their goals at once with fewer than 2 free cells ...
-    // Here: fails while there are at least two agents: the minimum is 2 agents on 2 cells.
+    // "Fails" while two agents still cannot be at their goals at once with fewer than 2 free cells
+    // ... Here: fails while there are at least two agents: the minimum is 2 agents on 2 cells.
     const ShrinkResult r = shrink(inst, [](const Instance& c) { return c.num_agents() >= 2; });
     CHECK(r.instance.num_agents() == 2);
     CHECK(r.instance.grid.num_free() <= 4);
@@ -141,11 +145,14 @@ TEST_CASE("audit expectations parse") {
 }
 
 TEST_CASE("audit verdicts: each kind of bad answer is named") {
-    const Instance inst = parse_instance("...\n@.@", {{0, 0}, {2, 0}}, {{2, 0}, {0, 0}});  // optimum 7
+    const Instance inst =
+        parse_instance("...\n@.@", {{0, 0}, {2, 0}}, {{2, 0}, {0, 0}});  // optimum 7
     const mapfv::OracleResult oracle = run_oracle(inst);
     REQUIRE(oracle.soc == 7);
     const Expectation optimal;
-    auto verdict = [&](Answer a, Expectation e = {}) { return check_answer(inst, std::move(a), oracle, e).verdict; };
+    auto verdict = [&](Answer a, Expectation e = {}) {
+        return check_answer(inst, std::move(a), oracle, e).verdict;
+    };
     Answer good;
     good.kind = Answer::Kind::kPlan;
     good.plan = oracle.plan;
@@ -229,7 +236,8 @@ TEST_CASE("audit_solver catches a suboptimal solver, unless only feasibility is 
     CHECK(audit_solver(delayed, feasible).ok());
 }
 
-TEST_CASE("audit_solver reports a solver that throws as a crash, and one that forgets goals as invalid") {
+TEST_CASE(
+    "audit_solver reports a solver that throws as a crash, and one that forgets goals as invalid") {
     const Solver base = hocbs_solver();
     const Solver crashes = [base](const Instance& inst) {
         if (inst.grid.height() == 1) throw std::runtime_error("1-row map");
@@ -262,7 +270,8 @@ TEST_CASE("crosscheck: the unsafe split without additional nodes loses the optim
     AuditOptions o = small_campaign(300, 1);
     Limits limits;
     limits.node_limit = 1000;
-    const AuditReport r = audit_solvers(variant_solvers({"ICBS+h!unsafe:no-additional-nodes"}, limits), o);
+    const AuditReport r =
+        audit_solvers(variant_solvers({"ICBS+h!unsafe:no-additional-nodes"}, limits), o);
     INFO(r.describe());
     REQUIRE(!r.counterexamples.empty());
     CHECK(r.counterexamples.front().check.verdict == Verdict::kSuboptimal);
@@ -274,7 +283,8 @@ TEST_CASE("crosscheck: the unsafe split without additional nodes loses the optim
 }
 
 TEST_CASE("command_solver: crash, garbage, timeout and no plan from shell commands") {
-    const fs::path work = fs::temp_directory_path() / ("hocbs-audit-test-" + std::to_string(::getpid()));
+    const fs::path work =
+        fs::temp_directory_path() / ("hocbs-audit-test-" + std::to_string(::getpid()));
     fs::create_directories(work);
     const Instance inst = parse_instance("...\n@.@", {{0, 0}, {2, 0}}, {{2, 0}, {0, 0}});
     auto run = [&](const std::string& cmd, double timeout = 5) {
@@ -288,13 +298,17 @@ TEST_CASE("command_solver: crash, garbage, timeout and no plan from shell comman
     CHECK(run("echo 'hello {k}' > {out} # {map} {scen}").kind == Answer::Kind::kUnreadable);
     CHECK(run("sleep 3 # {map} {scen} {out}", 0.2).kind == Answer::Kind::kLimit);
     CHECK(run("exit 1 # {map} {scen} {out}").kind == Answer::Kind::kNoPlan);
-    const Answer ok = run("printf 'Agent 0: (0,0)->(0,1)->(1,1)->(0,1)->(0,2)->\\nAgent 1: (0,2)->(0,2)->(0,1)->(0,0)->\\n' > {out} # {map} {scen}");
+    const Answer ok =
+        run("printf 'Agent 0: (0,0)->(0,1)->(1,1)->(0,1)->(0,2)->\\nAgent 1: "
+            "(0,2)->(0,2)->(0,1)->(0,0)->\\n' > {out} # {map} {scen}");
     REQUIRE(ok.kind == Answer::Kind::kPlan);
     CHECK(check_answer(inst, ok, run_oracle(inst), {}).verdict == Verdict::kPassed);
     CHECK_THROWS_AS(run("solver {map} {scen}"), std::invalid_argument);
     // {time} is exact; {time_ceil} and {time_ms} for programs that want integers.
-    CHECK(expand_command("x {map} {k} {time} ${HOME}", "a b.map", "s", 3, "o", 2.5) == "x 'a b.map' 3 2.5 ${HOME}");
-    CHECK(expand_command("{time} {time_ceil} {time_ms} {{x}}", "m", "s", 1, "o", 0.2) == "0.2 1 200 {x}");
+    CHECK(expand_command("x {map} {k} {time} ${HOME}", "a b.map", "s", 3, "o", 2.5) ==
+          "x 'a b.map' 3 2.5 ${HOME}");
+    CHECK(expand_command("{time} {time_ceil} {time_ms} {{x}}", "m", "s", 1, "o", 0.2) ==
+          "0.2 1 200 {x}");
     CHECK(expand_command("{time} {time_ceil}", "m", "s", 1, "o", 10) == "10 10");
     CHECK(expand_command("{time}", "m", "s", 1, "o", 1.5) == "1.5");
     // An unknown placeholder is refused, before any run.
@@ -306,7 +320,8 @@ TEST_CASE("command_solver: crash, garbage, timeout and no plan from shell comman
     CHECK(run("echo 'solved=0' >&2 # {map} {scen} {out}").kind == Answer::Kind::kLimit);
     CHECK(run("sleep 0.4 # {map} {scen} {out}", 0.4).kind == Answer::Kind::kLimit);
     // A crash keeps the solver's own stderr tail.
-    const Answer crash = run("echo 'assertion failed: x < n' >&2; kill -ABRT $$ # {map} {scen} {out}");
+    const Answer crash =
+        run("echo 'assertion failed: x < n' >&2; kill -ABRT $$ # {map} {scen} {out}");
     CHECK(crash.kind == Answer::Kind::kCrash);
     CHECK(crash.detail.find("assertion failed: x < n") != std::string::npos);
     CHECK(fs::is_empty(work));  // each run's files are removed
@@ -314,7 +329,8 @@ TEST_CASE("command_solver: crash, garbage, timeout and no plan from shell comman
 }
 
 TEST_CASE("write_counterexample never overwrites") {
-    const fs::path dir = fs::temp_directory_path() / ("hocbs-audit-keep-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("hocbs-audit-keep-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     const AuditReport r = audit_solver(ignores_conflicts(), small_campaign(100));
     REQUIRE(!r.counterexamples.empty());
@@ -323,7 +339,8 @@ TEST_CASE("write_counterexample never overwrites") {
     CHECK(a.front().filename() == "cx.map");
     CHECK(b.front().filename() == "cx-2.map");
     // The kept pair reads back as the shrunk instance.
-    const Instance back = read_instance(a[0].string(), a[1].string(), r.counterexamples.front().instance.num_agents());
+    const Instance back = read_instance(a[0].string(), a[1].string(),
+                                        r.counterexamples.front().instance.num_agents());
     CHECK(back.grid == r.counterexamples.front().instance.grid);
     CHECK(back.starts == r.counterexamples.front().instance.starts);
     fs::remove_all(dir);
@@ -408,7 +425,8 @@ TEST_CASE("audit campaigns: --keep-going collects one shrunk counterexample per 
 TEST_CASE("audit campaigns: --feasible-only skips the instances without solution") {
     // A solver that crashes on every instance without solution.
     const Solver picky = [](const Instance& inst) -> Answer {
-        if (run_oracle(inst).status == mapfv::OracleStatus::infeasible) throw std::runtime_error("segfault");
+        if (run_oracle(inst).status == mapfv::OracleStatus::infeasible)
+            throw std::runtime_error("segfault");
         return hocbs_solver()(inst);
     };
     AuditOptions o = small_campaign(80, 5);
@@ -457,7 +475,8 @@ TEST_CASE("audit campaigns: --max-size bounds every generated map, corridors inc
             CHECK(c.instance.grid.height() <= limits->max_height);
         }
     }
-    for (const std::string bad : {"", "x", "7x6", "0x4", "1x1", "3x", "x3", "3x3x3", "-3x3", "3 x3", "+3x3"})
+    for (const std::string bad :
+         {"", "x", "7x6", "0x4", "1x1", "3x", "x3", "3x3x3", "-3x3", "3 x3", "+3x3"})
         CHECK_FALSE(tiny_limits_for_size(bad));
 }
 
@@ -466,7 +485,8 @@ TEST_CASE("variant_solver: a time per agent scales the limit with the instance")
     // cells per agent, reading the clock) take far more than 4 microseconds.
     std::string open;
     for (int y = 0; y < 60; ++y) open += std::string(60, '.') + (y < 59 ? "\n" : "");
-    const Instance inst = parse_instance(open, {{0, 0}, {59, 0}, {0, 59}, {59, 59}}, {{59, 59}, {0, 59}, {59, 0}, {0, 0}});
+    const Instance inst = parse_instance(open, {{0, 0}, {59, 0}, {0, 59}, {59, 59}},
+                                         {{59, 59}, {0, 59}, {59, 0}, {0, 0}});
     const SolverConfig config = *config_from_name("ICBS");
     CHECK(variant_solver(config, {}, 0)(inst).kind == Answer::Kind::kPlan);
     const Answer cut = variant_solver(config, {}, 1e-6)(inst);

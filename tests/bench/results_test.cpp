@@ -1,17 +1,17 @@
 // The results CSV: round trips, quoting, strict reading, merging; and run_jobs with
 // several processes on bundled instances (every solved plan validated).
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <sstream>
 
 #include "bench/distribute.hpp"
 #include "bench/results.hpp"
 #include "bench/runner.hpp"
-#include "process/subprocess.hpp"
 #include "ct/solver_config.hpp"
 #include "io/input_error.hpp"
+#include "process/subprocess.hpp"
 
 using namespace hocbs;
 using namespace hocbs::bench;
@@ -84,41 +84,49 @@ TEST_CASE("results CSV: round trip, with fields that need quoting", "[bench][csv
 }
 
 TEST_CASE("results CSV: round trip as a property", "[bench][csv][property]") {
-    rc::prop("any strings and numbers survive", [](const std::string& reason, const std::string& violation,
-                                                   long long soc, double runtime) {
-        RC_PRE(std::isfinite(runtime));
-        RunRecord r = sample();
-        r.reason = reason;
-        r.violation = violation;
-        r.soc = soc;
-        r.runtime_s = runtime;
-        const std::vector<RunRecord> back = parse_results(text_of({r}), "p.csv");
-        RC_ASSERT(back.size() == 1u);
-        RC_ASSERT(back[0].reason == reason);
-        RC_ASSERT(back[0].violation == violation);
-        RC_ASSERT(back[0].soc == soc);
-        RC_ASSERT(back[0].runtime_s == runtime);
-    });
+    rc::prop(
+        "any strings and numbers survive",
+        [](const std::string& reason, const std::string& violation, long long soc, double runtime) {
+            RC_PRE(std::isfinite(runtime));
+            RunRecord r = sample();
+            r.reason = reason;
+            r.violation = violation;
+            r.soc = soc;
+            r.runtime_s = runtime;
+            const std::vector<RunRecord> back = parse_results(text_of({r}), "p.csv");
+            RC_ASSERT(back.size() == 1u);
+            RC_ASSERT(back[0].reason == reason);
+            RC_ASSERT(back[0].violation == violation);
+            RC_ASSERT(back[0].soc == soc);
+            RC_ASSERT(back[0].runtime_s == runtime);
+        });
 }
 
-TEST_CASE("results CSV: columns are found by name; bad files are rejected with the line", "[bench][csv]") {
-    const auto rows = parse_results("k,solver,status,map,scen,suite,extra\n3,CBS,timeout,m,s.scen,x,zzz\n", "o.csv");
+TEST_CASE("results CSV: columns are found by name; bad files are rejected with the line",
+          "[bench][csv]") {
+    const auto rows = parse_results(
+        "k,solver,status,map,scen,suite,extra\n3,CBS,timeout,m,s.scen,x,zzz\n", "o.csv");
     REQUIRE(rows.size() == 1);
     CHECK(rows[0].k == 3);
     CHECK(rows[0].status == "timeout");
     CHECK(rows[0].soc == -1);
-    CHECK_THROWS_WITH(parse_results("", "e.csv"), "e.csv:1: empty results file: expected a CSV header");
+    CHECK_THROWS_WITH(parse_results("", "e.csv"),
+                      "e.csv:1: empty results file: expected a CSV header");
     CHECK_THROWS_WITH(parse_results("a,b\n1,2\n", "e.csv"),
                       "e.csv:1: missing column 'suite' (not a hocbs bench results file?)");
     const std::string head = csv_header() + "\n";
-    CHECK_THROWS_WITH(parse_results(head + "x,y\n", "e.csv"), Catch::StartsWith("e.csv:2: expected "));
+    CHECK_THROWS_WITH(parse_results(head + "x,y\n", "e.csv"),
+                      Catch::StartsWith("e.csv:2: expected "));
     std::string bad = csv_row(sample());
     bad.replace(bad.find(",30,"), 4, ",3x,");
-    CHECK_THROWS_WITH(parse_results(head + bad + "\n", "e.csv"), "e.csv:2: column k: not a number: '3x'");
-    CHECK_THROWS_WITH(parse_results(head + "\"open\n", "e.csv"), "e.csv:2: unterminated quoted field");
+    CHECK_THROWS_WITH(parse_results(head + bad + "\n", "e.csv"),
+                      "e.csv:2: column k: not a number: '3x'");
+    CHECK_THROWS_WITH(parse_results(head + "\"open\n", "e.csv"),
+                      "e.csv:2: unterminated quoted field");
 }
 
-TEST_CASE("results: merge keeps one row per run, the later winning, in a stable order", "[bench][csv]") {
+TEST_CASE("results: merge keeps one row per run, the later winning, in a stable order",
+          "[bench][csv]") {
     RunRecord a = sample();
     RunRecord b = sample();
     b.k = 40;
@@ -195,10 +203,12 @@ TEST_CASE("job lists quote their words for the shell", "[bench][distribute]") {
     j.k = 3;
     j.solver = "WDG+h";
     j.time_limit_s = 10;
-    CHECK(job_command(j, "/bin/hocbs", "/parts", 7) ==
-          "/bin/hocbs bench run-one --suite s --map-name m --scen-name 'a b.scen' --instance 'a b' --map /x/m.map "
-          "--scen '/x/a b.scen' -k 3 --solver WDG+h --time-limit 10 --memory-limit 8192 --seed 0 -o "
-          "/parts/000007.csv");
+    CHECK(
+        job_command(j, "/bin/hocbs", "/parts", 7) ==
+        "/bin/hocbs bench run-one --suite s --map-name m --scen-name 'a b.scen' --instance 'a b' "
+        "--map /x/m.map "
+        "--scen '/x/a b.scen' -k 3 --solver WDG+h --time-limit 10 --memory-limit 8192 --seed 0 -o "
+        "/parts/000007.csv");
     SlurmOptions so;
     so.jobs_file = "/j.txt";
     so.parts_dir = "/parts";

@@ -16,7 +16,8 @@ using namespace hocbs::bench;
 namespace {
 
 const std::string kHeader =
-    "runtime,#high-level expanded,#high-level generated,#low-level expanded,#low-level generated,solution cost,"
+    "runtime,#high-level expanded,#high-level generated,#low-level expanded,#low-level "
+    "generated,solution cost,"
     "min f value,root g value,root f value,#adopt bypasses,solver name,instance name\n";
 
 Job swap_job() {
@@ -33,8 +34,8 @@ Job swap_job() {
     return job;
 }
 
-RunRecord run(const std::string& map, const std::string& scen, int k, const std::string& solver, bool solved,
-              long long soc, long long nodes, double runtime, long long memory) {
+RunRecord run(const std::string& map, const std::string& scen, int k, const std::string& solver,
+              bool solved, long long soc, long long nodes, double runtime, long long memory) {
     RunRecord r;
     r.map = map;
     r.scen = scen;
@@ -56,7 +57,8 @@ TEST_CASE("cbsh2rtc_record: a solved run's plan is validated against the instanc
     // swap-2x3: the two agents swap ends of a 2x3 room (optimum 6), in CBSH2-RTC's
     // format ((row,column) cells).
     const std::string csv = kHeader + "0.002,3,7,40,50,6,6,5,5,0,WDG+GR+GC+T+BP with AStar,x\n";
-    const std::string plan_text = "Agent 0: (0,0)->(0,1)->(0,2)->\nAgent 1: (0,2)->(1,2)->(1,1)->(1,0)->(0,0)->\n";
+    const std::string plan_text =
+        "Agent 0: (0,0)->(0,1)->(0,2)->\nAgent 1: (0,2)->(1,2)->(1,1)->(1,0)->(0,0)->\n";
     const RunRecord r = cbsh2rtc_record(job, csv, "r.csv", plan_text, "paths.txt");
     CHECK(r.status == "optimal");
     CHECK(r.valid == "1");
@@ -66,19 +68,23 @@ TEST_CASE("cbsh2rtc_record: a solved run's plan is validated against the instanc
     CHECK(r.ll_expanded == 40);
     CHECK(r.runtime_s == Approx(0.002));
     // The same plan with a claimed cost it does not have is rejected.
-    const RunRecord wrong =
-        cbsh2rtc_record(job, kHeader + "0.002,3,7,40,50,5,5,5,5,0,x,x\n", "r.csv", plan_text, "paths.txt");
+    const RunRecord wrong = cbsh2rtc_record(job, kHeader + "0.002,3,7,40,50,5,5,5,5,0,x,x\n",
+                                            "r.csv", plan_text, "paths.txt");
     CHECK(wrong.valid == "0");
     CHECK_FALSE(wrong.violation.empty());
 }
 
-TEST_CASE("cbsh2rtc_record: no solution is a timeout with its lower bound; bad files name file and line") {
+TEST_CASE(
+    "cbsh2rtc_record: no solution is a timeout with its lower bound; bad files name file and "
+    "line") {
     const Job job = swap_job();
-    const RunRecord t = cbsh2rtc_record(job, kHeader + "10.0,99,200,4000,5000,-1,5,5,5,3,x,x\n", "r.csv", "", "p");
+    const RunRecord t =
+        cbsh2rtc_record(job, kHeader + "10.0,99,200,4000,5000,-1,5,5,5,3,x,x\n", "r.csv", "", "p");
     CHECK(t.status == "timeout");
     CHECK(t.lower_bound == 5);
     CHECK(t.ct_expanded == 99);
-    const RunRecord no_paths = cbsh2rtc_record(job, kHeader + "0.1,1,1,1,1,6,6,6,6,0,x,x\n", "r.csv", "", "p");
+    const RunRecord no_paths =
+        cbsh2rtc_record(job, kHeader + "0.1,1,1,1,1,6,6,6,6,0,x,x\n", "r.csv", "", "p");
     CHECK(no_paths.status == "error");
     auto message = [&](const std::string& csv) {
         try {
@@ -96,14 +102,21 @@ TEST_CASE("cbsh2rtc_record: no solution is a timeout with its lower bound; bad f
                Catch::Contains("r.csv:2") && Catch::Contains("\"runtime\" is \"fast\""));
 }
 
-TEST_CASE("compare_solvers: counts per map, SOC agreement and geometric means on the instances both solve") {
+TEST_CASE(
+    "compare_solvers: counts per map, SOC agreement and geometric means on the instances both "
+    "solve") {
     const std::string A = "CBSH2-RTC", B = "WDG+hrct";
     std::vector<RunRecord> rs = {
-        run("m1", "s1", 10, A, true, 100, 4, 0.4, 100), run("m1", "s1", 10, B, true, 100, 16, 0.1, 400),
-        run("m1", "s2", 10, A, true, 90, 0, 0.0001, 100), run("m1", "s2", 10, B, true, 90, 1, 0.0001, 100),
-        run("m2", "s1", 20, A, true, 50, 10, 1, 100),    run("m2", "s1", 20, B, true, 51, 10, 1, 100),
-        run("m2", "s2", 20, A, false, 0, 9, 10, 100),    run("m2", "s2", 20, B, true, 77, 5, 2, 100),
-        run("m2", "s3", 20, A, true, 60, 3, 1, 100),     run("m2", "s3", 20, B, false, 0, 900, 10, 100),
+        run("m1", "s1", 10, A, true, 100, 4, 0.4, 100),
+        run("m1", "s1", 10, B, true, 100, 16, 0.1, 400),
+        run("m1", "s2", 10, A, true, 90, 0, 0.0001, 100),
+        run("m1", "s2", 10, B, true, 90, 1, 0.0001, 100),
+        run("m2", "s1", 20, A, true, 50, 10, 1, 100),
+        run("m2", "s1", 20, B, true, 51, 10, 1, 100),
+        run("m2", "s2", 20, A, false, 0, 9, 10, 100),
+        run("m2", "s2", 20, B, true, 77, 5, 2, 100),
+        run("m2", "s3", 20, A, true, 60, 3, 1, 100),
+        run("m2", "s3", 20, B, false, 0, 900, 10, 100),
         run("m2", "s4", 20, "other", true, 1, 1, 1, 1),  // another solver: ignored
     };
     const SideBySide s = compare_solvers(rs, A, B);

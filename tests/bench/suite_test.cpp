@@ -25,7 +25,8 @@ std::string error_of(const std::string& text) {
 }
 
 fs::path temp_dir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("hocbs-bench-test-" + name + "-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("hocbs-bench-test-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -48,12 +49,15 @@ TEST_CASE("suite parsing: a minimal suite", "[bench][suite]") {
 
 TEST_CASE("suite parsing: errors name the file and the field", "[bench][suite]") {
     CHECK(error_of("{\"name\": \"t\",\n \"variants\": [\"CBS\"],\n \"instances\": [}") ==
-          "suites/bad.json:3: invalid JSON: parse error at line 3, column 16: syntax error while parsing value - "
+          "suites/bad.json:3: invalid JSON: parse error at line 3, column 16: syntax error while "
+          "parsing value - "
           "unexpected '}'; expected '[', '{', or a literal");
     CHECK(error_of("[1]") == "suites/bad.json: suite: expected a JSON object, got array");
-    CHECK(error_of(R"({"variants": ["CBS"], "instances": []})") == "suites/bad.json: suite: missing field \"name\"");
+    CHECK(error_of(R"({"variants": ["CBS"], "instances": []})") ==
+          "suites/bad.json: suite: missing field \"name\"");
     CHECK(error_of(R"({"name": "t", "variants": ["CBS"], "instances": [], "time_limit": 5})") ==
-          "suites/bad.json: suite: unknown field 'time_limit' (known: description, instances, memory_limit_mb, "
+          "suites/bad.json: suite: unknown field 'time_limit' (known: description, instances, "
+          "memory_limit_mb, "
           "name, notes, seed, time_limit_s, variants)");
     CHECK(error_of(R"({"name": "t", "variants": ["CBS"], "instances": []})") ==
           "suites/bad.json: instances: expected a non-empty list of instance entries");
@@ -61,18 +65,31 @@ TEST_CASE("suite parsing: errors name the file and the field", "[bench][suite]")
           "suites/bad.json: variants: expected a string or a non-empty list of strings, got []");
     CHECK(error_of(R"({"name": "t", "variants": "CBS", "time_limit_s": -1, "instances": [{}]})") ==
           "suites/bad.json: time_limit_s: expected a positive number, got -1");
-    CHECK(error_of(R"({"name": "t", "variants": "CBS", "instances": [{"map": "m", "scen": "s"}]})") ==
-          "suites/bad.json: instances[0]: missing field \"agents\"");
-    CHECK(error_of(R"({"name": "t", "variants": "CBS", "instances": [{"map": "m", "scen": "s", "agents": [0]}]})") ==
-          "suites/bad.json: instances[0].agents[0]: expected an integer >= 1, got 0");
-    CHECK(error_of(R"({"name": "t", "variants": "CBS", "instances": [{"map": "m", "scen": "s{i}", "agents": [1]}]})") ==
-          "suites/bad.json: instances[0]: \"scen\" uses {i} but there are no \"indices\"");
-    CHECK(error_of(R"({"name": "t", "variants": "CBS", "instances": [{"generate": "maze", "seeds": [1], "agents": [1]}]})") ==
-          "suites/bad.json: instances[0]: unknown generator 'maze' (known: random, empty, warehouse, corridor)");
-    CHECK(error_of(R"({"name": "t", "variants": "CBS", "instances": [{"generate": "random", "params": {"obstacle": 0.3}, "seeds": [1], "agents": [1]}]})") ==
-          "suites/bad.json: instances[0]: random: unknown parameter 'obstacle' (known: agents, height, obstacles, width)");
-    CHECK(error_of(R"({"name": "t", "variants": "CBS", "instances": [{"generate": "random", "seeds": {"from": 3}, "agents": [1]}]})") ==
-          "suites/bad.json: instances[0].seeds: a range needs \"from\" and \"to\"");
+    CHECK(
+        error_of(R"({"name": "t", "variants": "CBS", "instances": [{"map": "m", "scen": "s"}]})") ==
+        "suites/bad.json: instances[0]: missing field \"agents\"");
+    CHECK(
+        error_of(
+            R"({"name": "t", "variants": "CBS", "instances": [{"map": "m", "scen": "s", "agents": [0]}]})") ==
+        "suites/bad.json: instances[0].agents[0]: expected an integer >= 1, got 0");
+    CHECK(
+        error_of(
+            R"({"name": "t", "variants": "CBS", "instances": [{"map": "m", "scen": "s{i}", "agents": [1]}]})") ==
+        "suites/bad.json: instances[0]: \"scen\" uses {i} but there are no \"indices\"");
+    CHECK(
+        error_of(
+            R"({"name": "t", "variants": "CBS", "instances": [{"generate": "maze", "seeds": [1], "agents": [1]}]})") ==
+        "suites/bad.json: instances[0]: unknown generator 'maze' (known: random, empty, warehouse, "
+        "corridor)");
+    CHECK(
+        error_of(
+            R"({"name": "t", "variants": "CBS", "instances": [{"generate": "random", "params": {"obstacle": 0.3}, "seeds": [1], "agents": [1]}]})") ==
+        "suites/bad.json: instances[0]: random: unknown parameter 'obstacle' (known: agents, "
+        "height, obstacles, width)");
+    CHECK(
+        error_of(
+            R"({"name": "t", "variants": "CBS", "instances": [{"generate": "random", "seeds": {"from": 3}, "agents": [1]}]})") ==
+        "suites/bad.json: instances[0].seeds: a range needs \"from\" and \"to\"");
 }
 
 TEST_CASE("suite expansion: bundled files, globs, {k} and {i}, natural order", "[bench][suite]") {
@@ -81,7 +98,8 @@ TEST_CASE("suite expansion: bundled files, globs, {k} and {i}, natural order", "
     {
         std::ofstream(dir / "data" / "m.map") << "type octile\nheight 1\nwidth 4\nmap\n....\n";
         for (const char* n : {"s-2-1.scen", "s-2-2.scen", "s-2-10.scen", "s-3-1.scen"})
-            std::ofstream(dir / "data" / n) << "version 1\n0\tm.map\t4\t1\t0\t0\t3\t0\t3\n1\tm.map\t4\t1\t3\t0\t0\t0\t3\n";
+            std::ofstream(dir / "data" / n)
+                << "version 1\n0\tm.map\t4\t1\t0\t0\t3\t0\t3\n1\tm.map\t4\t1\t3\t0\t0\t0\t3\n";
     }
     const std::string text = R"({"name": "x", "variants": ["CBS", "ICBS"], "instances": [
       {"base": "suite", "map": "data/m.map", "scen": "data/s-{k}-*.scen", "agents": [2]},
@@ -105,18 +123,21 @@ TEST_CASE("suite expansion: bundled files, globs, {k} and {i}, natural order", "
     Suite too_many = s;
     too_many.entries.resize(1);
     too_many.entries[0].agents = {3};
-    CHECK_THROWS_WITH(expand_suite(too_many, opts), Catch::Contains("has 2 agents, fewer than k = 3"));
+    CHECK_THROWS_WITH(expand_suite(too_many, opts),
+                      Catch::Contains("has 2 agents, fewer than k = 3"));
     Suite no_match = s;
     no_match.entries.resize(1);
     no_match.entries[0].scen = {"data/none-*.scen"};
-    CHECK_THROWS_WITH(expand_suite(no_match, opts), Catch::StartsWith((dir / "x.json").string() + ": instances[0].scen: no file matches"));
+    CHECK_THROWS_WITH(
+        expand_suite(no_match, opts),
+        Catch::StartsWith((dir / "x.json").string() + ": instances[0].scen: no file matches"));
     Suite no_root = s;
     no_root.entries[0].base = "benchmarks";
     ExpandOptions missing = opts;
     missing.benchmarks_root = dir / "nowhere";
     CHECK_THROWS_WITH(expand_suite(no_root, missing),
-                      Catch::Contains("the benchmark folder does not exist") && Catch::Contains("HOCBS_BENCHMARKS") &&
-                          Catch::Contains("movingai.com"));
+                      Catch::Contains("the benchmark folder does not exist") &&
+                          Catch::Contains("HOCBS_BENCHMARKS") && Catch::Contains("movingai.com"));
     fs::remove_all(dir);
 }
 
@@ -139,8 +160,9 @@ TEST_CASE("suite expansion: variants come from the one table", "[bench][suite]")
     REQUIRE(one.size() == 1);
     CHECK(one[0].solver == "ICBS");
     s.variants = {"CBS", "NOT-A-VARIANT"};
-    CHECK_THROWS_WITH(expand_suite(s, opts), Catch::Contains("variant 'NOT-A-VARIANT' is not available in this build") &&
-                                                 Catch::Contains("--skip-unavailable"));
+    CHECK_THROWS_WITH(expand_suite(s, opts),
+                      Catch::Contains("variant 'NOT-A-VARIANT' is not available in this build") &&
+                          Catch::Contains("--skip-unavailable"));
     opts.skip_unavailable_variants = true;
     std::vector<std::string> warnings;
     CHECK(expand_suite(s, opts, &warnings).size() == 1);

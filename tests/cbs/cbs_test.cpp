@@ -32,8 +32,8 @@ TEST_CASE("cbs: bundled instances have their known optimal SOC") {
         int k;
         long long soc;
     };
-    for (const Known& c : {Known{"corridor-pocket", 2, 15}, Known{"swap-2x3", 2, 6},
-                           Known{"goal-pass", 2, 7}}) {
+    for (const Known& c :
+         {Known{"corridor-pocket", 2, 15}, Known{"swap-2x3", 2, 6}, Known{"goal-pass", 2, 7}}) {
         const Instance inst = test::bundled(c.name, c.k);
         for (const char* v : {"CBS", "ICBS"}) {
             INFO(c.name << " with " << v);
@@ -48,7 +48,9 @@ TEST_CASE("cbs: bundled instances have their known optimal SOC") {
 }
 
 TEST_CASE("cbs: CBS and ICBS agree on every bundled instance") {
-    for (auto [name, k] : {std::pair{"corridor-pocket", 2}, {"swap-2x3", 2}, {"goal-pass", 2},
+    for (auto [name, k] : {std::pair{"corridor-pocket", 2},
+                           {"swap-2x3", 2},
+                           {"goal-pass", 2},
                            {"warehouse-aisle", 6}}) {
         const Instance inst = test::bundled(name, k);
         const Result cbs = solve_checked(inst, "CBS");
@@ -119,7 +121,9 @@ TEST_CASE("cbs: a swap in a one-cell-wide corridor never yields a plan") {
     const Result decided = solve_checked(line, "ICBS", limits);
     CHECK(decided.status == SolveStatus::kInfeasible);
     CHECK(decided.stats.ct_expanded == 0);
-    CHECK(decided.reason == "agents 0 and 1 must pass each other on the corridor (0,0)-(3,0) and can reach no cell off it");
+    CHECK(decided.reason ==
+          "agents 0 and 1 must pass each other on the corridor (0,0)-(3,0) and can reach no cell "
+          "off it");
 }
 
 TEST_CASE("cbs: same instance, config and seed give the same plan and counts") {
@@ -140,7 +144,8 @@ TEST_CASE("cbs: root constraints are honoured (solve_constrained)") {
     const Instance inst = test::bundled("swap-2x3", 2);
     // Forbid agent 0 from the top middle cell at t=1: it must take the long way or wait.
     const auto config = config_from_name("ICBS");
-    const Result r = solve_constrained(inst, *config, {}, {Constraint::vertex(0, inst.grid.cell(1, 0), 1)});
+    const Result r =
+        solve_constrained(inst, *config, {}, {Constraint::vertex(0, inst.grid.cell(1, 0), 1)});
     REQUIRE(r.status == SolveStatus::kOptimal);
     CHECK(r.plan[0][1] != inst.grid.cell(1, 0));
     CHECK(r.soc == 6);  // agent 0 takes the bottom row, agent 1 the top
@@ -192,8 +197,10 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(why("WDG+hh") == "the suffix letter 'h' is given twice");
     CHECK(why("CBS+h") == "CBS has no conflict classification for '+h' (use ICBS+h)");
     CHECK(why("WDG!rect-late") == "the tag '!rect-late' needs +r");
-    CHECK(why("WDG+r!pair-nodes=0") == "the tag '!pair-nodes=0' needs a whole number of nodes from 1");
-    CHECK_THAT(why("WDG+hrct!one-order!fast"), Catch::StartsWith("unknown tag '!fast' (tags: !no-bp"));
+    CHECK(why("WDG+r!pair-nodes=0") ==
+          "the tag '!pair-nodes=0' needs a whole number of nodes from 1");
+    CHECK_THAT(why("WDG+hrct!one-order!fast"),
+               Catch::StartsWith("unknown tag '!fast' (tags: !no-bp"));
     // Ties and bypasses count pairs of agents in conflict; a tag counts conflicts.
     CHECK(config_from_name("CBS")->count_conflict_pairs);
     CHECK_FALSE(config_from_name("WDG+hrct!count-conflicts")->count_conflict_pairs);
@@ -218,8 +225,8 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+hr!pair-nodes=4")->wdg_pair_node_limit == 4);
     CHECK(config_from_name("WDG+hr!pair-nodes=4")->name() == "WDG+hr!pair-nodes=4");
     CHECK(config_from_name("WDG!pair-nodes=32")->name() == "WDG");
-    for (const char* bad : {"WDG!pair-nodes=0", "WDG!pair-nodes=", "WDG!pair-nodes=x", "WDG!pair-nodes=3x",
-                            "DG!pair-nodes=4", "ICBS!pair-nodes=4"})
+    for (const char* bad : {"WDG!pair-nodes=0", "WDG!pair-nodes=", "WDG!pair-nodes=x",
+                            "WDG!pair-nodes=3x", "DG!pair-nodes=4", "ICBS!pair-nodes=4"})
         CHECK_FALSE(config_from_name(bad));
 }
 
@@ -242,7 +249,8 @@ TEST_CASE("bypass: adopts equal-cost children with fewer conflicts, and stays op
                     inst.goals = {g0, g1};
                     for (const char* name : {"ICBS", "WDG+rct"}) {
                         const Result with = solve(inst, *config_from_name(name), {});
-                        const Result without = solve(inst, *config_from_name(std::string(name) + "!no-bp"), {});
+                        const Result without =
+                            solve(inst, *config_from_name(std::string(name) + "!no-bp"), {});
                         REQUIRE(with.status == without.status);
                         REQUIRE(with.soc == without.soc);
                         REQUIRE(without.stats.bypasses == 0);
@@ -271,7 +279,8 @@ TEST_CASE("mdd cache: a node with the same constraints for an agent gets the cac
     CHECK(r->stats.mdds_built == std::max<long long>(built, 2));
     CHECK(r->stats.mdd_cache_hits >= 2);
     // Another constraint on agent 0: a different key, a fresh MDD.
-    std::unique_ptr<CTNode> constrained = r->ctx->make_root({Constraint::vertex(0, inst.grid.cell(1, 0), 1)});
+    std::unique_ptr<CTNode> constrained =
+        r->ctx->make_root({Constraint::vertex(0, inst.grid.cell(1, 0), 1)});
     const Mdd& other = r->ctx->mdd(*constrained, 0);
     CHECK(&other != &r->ctx->mdd(*r->node, 0));
 }
@@ -280,7 +289,8 @@ TEST_CASE("mdd cache: a node with the same constraints for an agent gets the cac
 // never decreases (children have at least their parent's f, and a node whose h is
 // computed goes back with a larger f). Both reach the optimum, and the interleaving
 // does change which nodes are expanded (on a plateau the newest-first order goes deep).
-TEST_CASE("open list: both orders expand nodes in non-decreasing f, and interleaving changes the order") {
+TEST_CASE(
+    "open list: both orders expand nodes in non-decreasing f, and interleaving changes the order") {
     Instance inst;
     inst.grid = Grid(3, 3, std::vector<bool>(9, false));
     int instances = 0, differ = 0;
@@ -304,7 +314,9 @@ TEST_CASE("open list: both orders expand nodes in non-decreasing f, and interlea
                             last_f = node.f;
                             expanded[one].push_back(node.id);
                         };
-                        const Result r = solve(inst, *config_from_name(std::string(name) + (one ? "!one-order" : "")), limits);
+                        const Result r = solve(
+                            inst, *config_from_name(std::string(name) + (one ? "!one-order" : "")),
+                            limits);
                         INFO(name << (one ? "!one-order" : ""));
                         REQUIRE(monotone);
                         REQUIRE(r.status == SolveStatus::kOptimal);

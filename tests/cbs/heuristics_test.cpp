@@ -4,9 +4,9 @@
 #include <functional>
 #include <stdexcept>
 
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "audit/validation.hpp"
 #include "cbs/classify.hpp"
@@ -58,7 +58,8 @@ namespace {
 // its heaviest later edge), no bounds: slow, obviously exact.
 int reference_wmvc(int n, const std::vector<WeightedEdge>& edges) {
     std::vector<std::vector<std::pair<int, int>>> inc(n);
-    for (const WeightedEdge& e : edges) inc[e.u].emplace_back(e.v, e.weight), inc[e.v].emplace_back(e.u, e.weight);
+    for (const WeightedEdge& e : edges)
+        inc[e.u].emplace_back(e.v, e.weight), inc[e.v].emplace_back(e.u, e.weight);
     std::vector<int> x(n, 0);
     int best = 1 << 30;
     std::function<void(int, int)> go = [&](int v, int sum) {
@@ -69,8 +70,10 @@ int reference_wmvc(int n, const std::vector<WeightedEdge>& edges) {
         }
         int need = 0, top = 0;
         for (auto [w, wt] : inc[v]) {
-            if (w < v) need = std::max(need, wt - x[w]);
-            else top = std::max(top, wt);
+            if (w < v)
+                need = std::max(need, wt - x[w]);
+            else
+                top = std::max(top, wt);
         }
         for (int value = need; value <= std::max(need, top); ++value) {
             x[v] = value;
@@ -83,18 +86,24 @@ int reference_wmvc(int n, const std::vector<WeightedEdge>& edges) {
 }
 }  // namespace
 
-TEST_CASE("vertex cover: the weighted branch and bound agrees with plain enumeration on bigger graphs") {
-    rc::prop("exact on graphs of up to 11 vertices, weights up to 6; the budget fallback is a lower bound", [] {
-        const int n = *rc::gen::inRange(2, 12);
-        const int density = *rc::gen::inRange(10, 70);
-        std::vector<WeightedEdge> edges;
-        for (int u = 0; u < n; ++u)
-            for (int v = u + 1; v < n; ++v)
-                if (*rc::gen::inRange(0, 100) < density) edges.push_back({u, v, *rc::gen::inRange(1, 7)});
-        const int exact = reference_wmvc(n, edges);
-        RC_ASSERT(minimum_weighted_vertex_cover(n, edges, 1LL << 40) == exact);
-        for (long long budget : {1LL, 10LL, 100LL}) RC_ASSERT(minimum_weighted_vertex_cover(n, edges, budget) <= exact);
-    });
+TEST_CASE(
+    "vertex cover: the weighted branch and bound agrees with plain enumeration on bigger graphs") {
+    rc::prop(
+        "exact on graphs of up to 11 vertices, weights up to 6; the budget fallback is a lower "
+        "bound",
+        [] {
+            const int n = *rc::gen::inRange(2, 12);
+            const int density = *rc::gen::inRange(10, 70);
+            std::vector<WeightedEdge> edges;
+            for (int u = 0; u < n; ++u)
+                for (int v = u + 1; v < n; ++v)
+                    if (*rc::gen::inRange(0, 100) < density)
+                        edges.push_back({u, v, *rc::gen::inRange(1, 7)});
+            const int exact = reference_wmvc(n, edges);
+            RC_ASSERT(minimum_weighted_vertex_cover(n, edges, 1LL << 40) == exact);
+            for (long long budget : {1LL, 10LL, 100LL})
+                RC_ASSERT(minimum_weighted_vertex_cover(n, edges, budget) <= exact);
+        });
 }
 
 TEST_CASE("heuristics: CG, DG and WDG are admissible at the root (vs the oracle)") {
@@ -137,7 +146,8 @@ TEST_CASE("heuristics: a head-on corridor meeting has h >= 1 under CG and WDG") 
         INFO(name);
         CHECK(value >= 1);
         CHECK(root->g + value <= oracle.soc);  // admissible (the oracle's optimum)
-        if (std::string(name) == "WDG") CHECK(root->g + value == oracle.soc);  // two agents: the pair's optimum is exact
+        if (std::string(name) == "WDG")
+            CHECK(root->g + value == oracle.soc);  // two agents: the pair's optimum is exact
     }
 }
 

@@ -2,17 +2,17 @@
 // random constraints: same optimal cost, and the returned path obeys every constraint.
 #include <catch2/catch.hpp>
 
-#include <filesystem>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <filesystem>
 
 #include <algorithm>
 #include <random>
 #include <set>
 #include <tuple>
 
-#include "ct/search_context.hpp"
 #include "core/distance_table.hpp"
+#include "ct/search_context.hpp"
 #include "io/movingai.hpp"
 #include "low_level/mdd.hpp"
 #include "low_level/space_time_astar.hpp"
@@ -62,7 +62,8 @@ bool obeys(const Path& path, int cost, const std::vector<Constraint>& cs, Cell g
             case ConstraintKind::kLengthMax:
                 if (cost > c.t) return false;
                 break;
-            default: break;
+            default:
+                break;
         }
     }
     return at(cost) == goal;
@@ -92,8 +93,11 @@ int brute_force_cost(const RandomCase& rc, int horizon) {
                 for (const Constraint& c : rc.constraints) {
                     const int tt = t + 1;
                     if (c.kind == ConstraintKind::kVertex && c.t == tt && m == c.cell) ok = false;
-                    if (c.kind == ConstraintKind::kEdge && c.t == tt && p.back() == c.cell && m == c.cell2) ok = false;
-                    if (c.kind == ConstraintKind::kRange && c.t <= tt && tt <= c.t2 && m == c.cell) ok = false;
+                    if (c.kind == ConstraintKind::kEdge && c.t == tt && p.back() == c.cell &&
+                        m == c.cell2)
+                        ok = false;
+                    if (c.kind == ConstraintKind::kRange && c.t <= tt && tt <= c.t2 && m == c.cell)
+                        ok = false;
                 }
                 if (!ok) continue;
                 // Prefixes are interchangeable for the future when they end at the same
@@ -135,7 +139,8 @@ rc::Gen<RandomCase> random_case() {
             } else if (kind == 8) {
                 // Half of the ranges last for good (what length constraints on other
                 // agents become): the low level prunes by the deadlines they set.
-                const int end = *rc::gen::arbitrary<bool>() ? kForever : t + *rc::gen::inRange(0, 4);
+                const int end =
+                    *rc::gen::arbitrary<bool>() ? kForever : t + *rc::gen::inRange(0, 4);
                 rc_case.constraints.push_back(Constraint::range(0, c, t, end));
             } else {
                 rc_case.constraints.push_back(Constraint::length_min(0, g, t));
@@ -168,13 +173,15 @@ TEST_CASE("low level: space-time A* matches BFS of the space-time graph") {
             RC_ASSERT(path->front() == c.start);
             RC_ASSERT(obeys(*path, cost, c.constraints, c.goal));
             for (std::size_t t = 1; t < path->size(); ++t)
-                RC_ASSERT((*path)[t] == (*path)[t - 1] || c.grid.adjacent((*path)[t - 1], (*path)[t]));
+                RC_ASSERT((*path)[t] == (*path)[t - 1] ||
+                          c.grid.adjacent((*path)[t - 1], (*path)[t]));
             RC_ASSERT(path_satisfies(*path, table));
             // The MDD at that cost exists, holds the path, and has no node off an optimal path.
             const Mdd mdd = Mdd::build(c.grid, c.start, c.goal, cost, dist, table);
             RC_ASSERT(!mdd.empty());
             for (int t = 0; t <= cost; ++t) RC_ASSERT(mdd.contains((*path)[t], t));
-            RC_ASSERT(Mdd::build(c.grid, c.start, c.goal, cost - 1, dist, table).empty() || cost == 0);
+            RC_ASSERT(Mdd::build(c.grid, c.start, c.goal, cost - 1, dist, table).empty() ||
+                      cost == 0);
         }
         // A known lower bound (min_cost, e.g. the parent's cost) changes nothing: every
         // value from 0 to the optimum gives the optimum.
@@ -232,7 +239,8 @@ TEST_CASE("low level: earliest arrival under constraints matches a layered BFS")
     });
 }
 
-TEST_CASE("low level: earliest arrival keeps the earliest time of a merged state (a skipped move)") {
+TEST_CASE(
+    "low level: earliest arrival keeps the earliest time of a merged state (a skipped move)") {
     // Found while proving the corridor split in Coq (proofs/README.md): the search merged
     // states after the last constrained time at their first generation, which can be
     // later than their earliest when a move is skipped, and answered 9 for 7 here. An
@@ -244,8 +252,10 @@ TEST_CASE("low level: earliest arrival keeps the earliest time of a merged state
     table.add(Constraint::vertex(0, g.cell(0, 2), 0));
     const std::vector<int> dist = bfs_distances(g, g.cell(4, 0));
     // Into (4,0) but never from (3,0): the way round below, 7 moves.
-    CHECK(earliest_arrival(g, g.cell(0, 1), g.cell(4, 0), g.cell(3, 0), table, dist, 1'000'000, -1) == 7);
-    CHECK(earliest_arrival(g, g.cell(0, 1), g.cell(4, 0), kNoCell, table, dist, 1'000'000, -1) == 5);
+    CHECK(earliest_arrival(g, g.cell(0, 1), g.cell(4, 0), g.cell(3, 0), table, dist, 1'000'000,
+                           -1) == 7);
+    CHECK(earliest_arrival(g, g.cell(0, 1), g.cell(4, 0), kNoCell, table, dist, 1'000'000, -1) ==
+          5);
 }
 
 namespace {
@@ -288,8 +298,8 @@ std::string min_cost_disagreement(std::uint64_t seed) {
         const std::optional<Path> p = find_path(hinted, stats);
         const int got = p ? path_cost(*p, goal) : -1;
         if (got != optimum)
-            return "seed " + std::to_string(seed) + ": min_cost " + std::to_string(lower) + " gives " +
-                   std::to_string(got) + ", the optimum is " + std::to_string(optimum);
+            return "seed " + std::to_string(seed) + ": min_cost " + std::to_string(lower) +
+                   " gives " + std::to_string(got) + ", the optimum is " + std::to_string(optimum);
     }
     return "";
 }
@@ -400,9 +410,9 @@ TEST_CASE("conflict-avoidance table: removing a path undoes adding it") {
     ConflictAvoidanceTable cat(8);
     cat.add_path(a);
     cat.add_path(b);
-    CHECK(cat.vertex_conflicts(1, 1) == 2);  // both at cell 1 at t = 1
-    CHECK(cat.vertex_conflicts(0, 7) == 1);  // b parked at 0 from t = 3
-    CHECK(cat.edge_conflicts(2, 1, 2) == 1); // a moves 1 -> 2 at t = 2: a swap for 2 -> 1
+    CHECK(cat.vertex_conflicts(1, 1) == 2);   // both at cell 1 at t = 1
+    CHECK(cat.vertex_conflicts(0, 7) == 1);   // b parked at 0 from t = 3
+    CHECK(cat.edge_conflicts(2, 1, 2) == 1);  // a moves 1 -> 2 at t = 2: a swap for 2 -> 1
     CHECK(cat.horizon() == 3);
     cat.remove_path(b);
     CHECK(cat.vertex_conflicts(1, 1) == 1);
@@ -420,7 +430,8 @@ TEST_CASE("conflict-avoidance table: removing a path undoes adding it") {
 TEST_CASE("conflict-avoidance table: counts equal a brute-force count (property)") {
     rc::prop("vertex_conflicts and edge_conflicts == brute force", [] {
         const auto paths = *rc::gen::container<std::vector<Path>>(
-            *rc::gen::inRange(1, 6), rc::gen::container<Path>(*rc::gen::inRange(1, 7), rc::gen::inRange(0, 6)));
+            *rc::gen::inRange(1, 6),
+            rc::gen::container<Path>(*rc::gen::inRange(1, 7), rc::gen::inRange(0, 6)));
         ConflictAvoidanceTable cat(6);
         std::vector<char> held(paths.size(), 0);
         const auto ops = *rc::gen::container<std::vector<int>>(
@@ -433,7 +444,8 @@ TEST_CASE("conflict-avoidance table: counts equal a brute-force count (property)
         for (Cell v = 0; v < 6; ++v) {
             for (int t = 0; t < 9; ++t) {
                 int vertex = 0;
-                for (std::size_t i = 0; i < paths.size(); ++i) vertex += held[i] && at(paths[i], t) == v;
+                for (std::size_t i = 0; i < paths.size(); ++i)
+                    vertex += held[i] && at(paths[i], t) == v;
                 RC_ASSERT(cat.vertex_conflicts(v, t) == vertex);
                 for (Cell u = 0; u < 6; ++u) {
                     if (u == v || t == 0) continue;
@@ -468,17 +480,25 @@ TEST_CASE("low level: memoised bounded questions answer as a fresh search does")
         std::vector<std::tuple<int, std::vector<Constraint>, int>> asked;
         for (int q = 0; q < 8; ++q) {
             if (!asked.empty() && *rc::gen::inRange(0, 3) == 0) {
-                asked.push_back(asked[*rc::gen::inRange<std::size_t>(0, asked.size())]);  // asked again
+                asked.push_back(
+                    asked[*rc::gen::inRange<std::size_t>(0, asked.size())]);  // asked again
             } else {
                 const int agent = *rc::gen::inRange(0, inst.num_agents());
                 std::vector<Constraint> extra;
                 for (int i = *rc::gen::inRange(0, 3); i > 0; --i)
-                    extra.push_back(Constraint::vertex(agent, *rc::gen::inRange(0, cells), *rc::gen::inRange(1, 6)));
+                    extra.push_back(Constraint::vertex(agent, *rc::gen::inRange(0, cells),
+                                                       *rc::gen::inRange(1, 6)));
                 asked.emplace_back(agent, extra, *rc::gen::inRange(0, 12));
             }
             const auto& [agent, extra, max_cost] = asked.back();
             const ConstraintTable table = ctx.table_for(*root, agent, extra);
-            PathRequest req{&inst.grid, inst.starts[agent], inst.goals[agent], &distances.of(agent), &table, nullptr, 0};
+            PathRequest req{&inst.grid,
+                            inst.starts[agent],
+                            inst.goals[agent],
+                            &distances.of(agent),
+                            &table,
+                            nullptr,
+                            0};
             req.max_cost = max_cost;
             LowLevelStats ll;
             const bool fresh = find_path(req, ll).has_value();

@@ -1,7 +1,7 @@
 // MDDs against enumeration of all paths of the given cost on tiny grids.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <set>
 
@@ -99,7 +99,8 @@ TEST_CASE("mdd: singletons in a corridor, none in an open room") {
     CHECK(r.size() == 6);
 }
 
-TEST_CASE("mdd: unchanged_by is only claimed when rebuilding with the constraint gives the same MDD") {
+TEST_CASE(
+    "mdd: unchanged_by is only claimed when rebuilding with the constraint gives the same MDD") {
     rc::prop("unchanged_by(c) implies build(table + c) == build(table)", [] {
         const auto [grid, s, g] = random_grid_case(4, 3);
         const int w = grid.width(), h = grid.height();
@@ -114,7 +115,10 @@ TEST_CASE("mdd: unchanged_by is only claimed when rebuilding with the constraint
         const int kind = *rc::gen::inRange(0, 3);
         Constraint c = Constraint::vertex(0, v, t);
         if (kind == 1 && !grid.neighbours(v).empty())
-            c = Constraint::edge(0, v, *rc::gen::elementOf(std::vector<Cell>(grid.neighbours(v).begin(), grid.neighbours(v).end())), std::max(1, t));
+            c = Constraint::edge(0, v,
+                                 *rc::gen::elementOf(std::vector<Cell>(grid.neighbours(v).begin(),
+                                                                       grid.neighbours(v).end())),
+                                 std::max(1, t));
         if (kind == 2) c = Constraint::range(0, v, t, *rc::gen::element(t, t + 2, kForever));
         table.add(c);
         const Mdd after = Mdd::build(grid, s, g, cost, dist, table);
@@ -124,7 +128,8 @@ TEST_CASE("mdd: unchanged_by is only claimed when rebuilding with the constraint
             RC_ASSERT(before.level(l) == after.level(l));
             if (l == 0) continue;
             for (Cell a : before.level(l - 1))
-                for (Cell b : before.level(l)) RC_ASSERT(before.has_move(a, b, l) == after.has_move(a, b, l));
+                for (Cell b : before.level(l))
+                    RC_ASSERT(before.has_move(a, b, l) == after.has_move(a, b, l));
         }
     });
 }

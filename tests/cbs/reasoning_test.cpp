@@ -84,14 +84,17 @@ TEST_CASE("target: the length constraints bind the low level and every other age
     // any other way, so the second child has no path for it.
     CHECK_FALSE(r->ctx->plan(*r->node, 1, split.children[1]));
     // On a map with a way around, the second child routes agent 1 around the goal.
-    const Instance around = test::make_instance({"@@.@@", ".....", "....."}, {{{1, 1}, {2, 1}}, {{0, 1}, {4, 1}}});
+    const Instance around =
+        test::make_instance({"@@.@@", ".....", "....."}, {{{1, 1}, {2, 1}}, {{0, 1}, {4, 1}}});
     const auto r2 = classified_root(around, "ICBS+t");
     REQUIRE(!r2->node->conflicts.empty());
     const Conflict& c2 = r2->node->conflicts.front();
     REQUIRE(c2.kind == ConflictKind::kTarget);
-    const std::optional<Path> p1 = r2->ctx->plan(*r2->node, 1, split_target(*r2->ctx, c2).children[1]);
+    const std::optional<Path> p1 =
+        r2->ctx->plan(*r2->node, 1, split_target(*r2->ctx, c2).children[1]);
     REQUIRE(p1);
-    for (int t = c2.t; t < static_cast<int>(p1->size()) + 2; ++t) CHECK(cell_at(*p1, t) != around.goals[0]);
+    for (int t = c2.t; t < static_cast<int>(p1->size()) + 2; ++t)
+        CHECK(cell_at(*p1, t) != around.goals[0]);
     CHECK(path_cost(*p1, around.goals[1]) == 6);
 }
 
@@ -118,13 +121,15 @@ TEST_CASE("rectangle: two agents crossing an open room in step") {
             const int agent = split.children[child].front().agent;
             const std::optional<Path> p = r->ctx->plan(*r->node, agent, split.children[child]);
             REQUIRE(p);
-            CHECK(path_cost(*p, inst.goals[agent]) == path_cost(r->node->path(agent), inst.goals[agent]) + 1);
+            CHECK(path_cost(*p, inst.goals[agent]) ==
+                  path_cost(r->node->path(agent), inst.goals[agent]) + 1);
         }
     }
     CHECK(found);
 }
 
-TEST_CASE("rectangle: exits that do not cross give a semi-cardinal rectangle (not with !rect-cardinal)") {
+TEST_CASE(
+    "rectangle: exits that do not cross give a semi-cardinal rectangle (not with !rect-cardinal)") {
     // a1 (0,3) -> (5,5) crosses the box's columns and ends on its barrier; a2 (3,0) ->
     // (7,7) crosses its rows but may pass right of the box (x = 6, 7), so only a1's
     // barrier raises a cost: a semi-cardinal rectangle, split in two all the same.
@@ -136,10 +141,11 @@ TEST_CASE("rectangle: exits that do not cross give a semi-cardinal rectangle (no
         auto r = classified_root(inst, variant);
         const Grid& g = inst.grid;
         r->node->paths[0] = std::make_shared<const Path>(
-            Path{g.cell(0, 3), g.cell(1, 3), g.cell(2, 3), g.cell(3, 3), g.cell(4, 3), g.cell(5, 3), g.cell(5, 4), g.cell(5, 5)});
-        r->node->paths[1] = std::make_shared<const Path>(
-            Path{g.cell(3, 0), g.cell(3, 1), g.cell(3, 2), g.cell(3, 3), g.cell(3, 4), g.cell(3, 5), g.cell(3, 6),
-                 g.cell(3, 7), g.cell(4, 7), g.cell(5, 7), g.cell(6, 7), g.cell(7, 7)});
+            Path{g.cell(0, 3), g.cell(1, 3), g.cell(2, 3), g.cell(3, 3), g.cell(4, 3), g.cell(5, 3),
+                 g.cell(5, 4), g.cell(5, 5)});
+        r->node->paths[1] = std::make_shared<const Path>(Path{
+            g.cell(3, 0), g.cell(3, 1), g.cell(3, 2), g.cell(3, 3), g.cell(3, 4), g.cell(3, 5),
+            g.cell(3, 6), g.cell(3, 7), g.cell(4, 7), g.cell(5, 7), g.cell(6, 7), g.cell(7, 7)});
         r->node->conflicts.clear();
         r->node->classified = false;
         r->ctx->update_conflicts(*r->node, {}, {0, 1});
@@ -170,7 +176,8 @@ TEST_CASE("rectangle: exits that do not cross give a semi-cardinal rectangle (no
     }
     const auto cardinal_only = with_paths("ICBS+r!rect-cardinal");
     REQUIRE(!cardinal_only->node->conflicts.empty());
-    for (const Conflict& c : cardinal_only->node->conflicts) CHECK(c.kind != ConflictKind::kRectangle);
+    for (const Conflict& c : cardinal_only->node->conflicts)
+        CHECK(c.kind != ConflictKind::kRectangle);
     for (const char* v : {"ICBS+r", "ICBS+r!rect-cardinal", "WDG+hrct", "WDG+r!rect-late"}) {
         INFO(v);
         const Result res = solve_checked(inst, v);
@@ -220,8 +227,9 @@ void check_children_exclude_plan(const Instance& inst, const test::Root& r, cons
 // first step goes to (1,3), from where it crosses the room up and right in step with
 // a1 going up to (4,0).
 Instance detour_rectangle(Point a1_start) {
-    return test::make_instance({"........", ".@......", "@.@.....", "........", "........", "........", "........"},
-                               {{{1, 2}, {6, 0}}, {a1_start, {4, 0}}});
+    return test::make_instance(
+        {"........", ".@......", "@.@.....", "........", "........", "........", "........"},
+        {{{1, 2}, {6, 0}}, {a1_start, {4, 0}}});
 }
 
 }  // namespace
@@ -295,7 +303,8 @@ TEST_CASE("rectangle: a delayed entrance is guarded (!rect-late) and not used by
 TEST_CASE("rectangle: detour instances reach the optimum under every rectangle variant") {
     const Instance inst = detour_rectangle({3, 6});
     const long long opt = oracle_soc(inst);
-    for (const char* v : {"ICBS+r", "WDG+r", "WDG+hrct", "ICBS+r!rect-late", "WDG+hrct!rect-late"}) {
+    for (const char* v :
+         {"ICBS+r", "WDG+r", "WDG+hrct", "ICBS+r!rect-late", "WDG+hrct!rect-late"}) {
         INFO(v);
         const Result res = solve_checked(inst, v);
         REQUIRE(res.status == SolveStatus::kOptimal);
@@ -316,7 +325,8 @@ TEST_CASE("corridor: two agents crossing a one-cell-wide corridor in opposite di
     REQUIRE(corridor);
     CHECK(corridor->length == 6);  // five corridor cells, six moves end to end
     const Cell left = inst.grid.cell(1, 1), right = inst.grid.cell(7, 1);
-    CHECK(((corridor->e0 == left && corridor->e1 == right) || (corridor->e0 == right && corridor->e1 == left)));
+    CHECK(((corridor->e0 == left && corridor->e1 == right) ||
+           (corridor->e0 == right && corridor->e1 == left)));
     const Split split = split_corridor(*corridor);
     REQUIRE(split.children.size() == 2);
     for (const auto& child : split.children) {
@@ -328,7 +338,8 @@ TEST_CASE("corridor: two agents crossing a one-cell-wide corridor in opposite di
         // pass the whole corridor: its cost rises by at least the corridor length.
         const std::optional<Path> p = r->ctx->plan(*r->node, agent, child);
         REQUIRE(p);
-        CHECK(path_cost(*p, inst.goals[agent]) >= path_cost(r->node->path(agent), inst.goals[agent]) + 1);
+        CHECK(path_cost(*p, inst.goals[agent]) >=
+              path_cost(r->node->path(agent), inst.goals[agent]) + 1);
     }
     const long long opt = oracle_soc(inst);
     const Result plain = solve_checked(inst, "ICBS");
@@ -379,7 +390,8 @@ TEST_CASE("corridor: a goal inside the corridor (target corridor)") {
         CHECK(res.stats.splits.count("target_corridor") == 1);
     }
     // Without corridor reasoning the same instance takes many more nodes.
-    CHECK(solve_checked(inst, "WDG+rct").stats.ct_expanded * 4 < solve_checked(inst, "WDG+rt").stats.ct_expanded);
+    CHECK(solve_checked(inst, "WDG+rct").stats.ct_expanded * 4 <
+          solve_checked(inst, "WDG+rt").stats.ct_expanded);
 }
 
 TEST_CASE("corridor: the ranges come from arrivals under the node's constraints") {
@@ -466,8 +478,8 @@ TEST_CASE("corridor: two agents meeting head-on in the open (pseudo-corridor)") 
     // edge (3,1) - (4,1). Arrivals: a0 at (4,1) 4, a1 at (3,1) 3; without the edge
     // a0 needs 6 (around by row 0 or 2) and a1 5. So a0 is kept off (4,1) during
     // [0, min(6 - 1, 3 + 1)] and a1 off (3,1) during [0, min(5 - 1, 4 + 1)].
-    const Instance inst =
-        test::make_instance({".......", ".......", "......."}, {{{0, 1}, {6, 1}}, {{6, 1}, {0, 1}}});
+    const Instance inst = test::make_instance({".......", ".......", "......."},
+                                              {{{0, 1}, {6, 1}}, {{6, 1}, {0, 1}}});
     const auto r = classified_root(inst, "ICBS+c");
     const Conflict* cc = conflict_of_kind(*r, ConflictKind::kCorridor);
     REQUIRE(cc != nullptr);
@@ -510,7 +522,9 @@ TEST_CASE("corridor: two agents meeting head-on in the open (pseudo-corridor)") 
 // With +h and +c or +t, a cardinal conflict that symmetry reasoning recognised is split
 // before the head-on classes; "!headon-first" keeps the paper's order (head-on first).
 // Scans seeded tiny instances for roots that have both kinds and checks the first split.
-TEST_CASE("conflict order: cardinal reasoning conflicts before head-on ones (+hct), or not (!headon-first)") {
+TEST_CASE(
+    "conflict order: cardinal reasoning conflicts before head-on ones (+hct), or not "
+    "(!headon-first)") {
     auto first_split = [](const Instance& inst, const std::string& variant) {
         Conflict chosen;
         Limits limits;
@@ -527,13 +541,15 @@ TEST_CASE("conflict order: cardinal reasoning conflicts before head-on ones (+hc
     for (std::uint64_t seed = 1; seed <= 3000 && found < 5; ++seed) {
         audit::SeededChoices choices(seed);
         const std::optional<Instance> inst =
-            seed % 2 ? std::optional<Instance>(audit::tiny_grid(choices)) : audit::corridor_with_pockets(choices);
+            seed % 2 ? std::optional<Instance>(audit::tiny_grid(choices))
+                     : audit::corridor_with_pockets(choices);
         if (!inst || !inst->structural_problem().empty()) continue;
         const auto root = classified_root(*inst, "WDG+hrct!headon-first");
         if (!root) continue;
         bool reasoning = false, head_on = false;
         for (const Conflict& c : root->node->conflicts) {
-            reasoning = reasoning || (c.kind != ConflictKind::kStandard && c.cls == ConflictClass::kCardinal);
+            reasoning = reasoning ||
+                        (c.kind != ConflictKind::kStandard && c.cls == ConflictClass::kCardinal);
             head_on = head_on || head_on_class(c.cls);
         }
         if (!reasoning || !head_on) continue;

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "ct/proof_log.hpp"
 #include "cbs/split_rules.hpp"
+#include "ct/proof_log.hpp"
 
 using namespace hocbs;
 namespace fs = std::filesystem;
@@ -39,7 +39,8 @@ std::string name_after(const std::string& text, std::size_t at, std::size_t len)
     if (i >= text.size() || (text[i] != ' ' && text[i] != '\t')) return "";
     while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
     const std::size_t b = i;
-    while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_' || text[i] == '\''))
+    while (i < text.size() &&
+           (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_' || text[i] == '\''))
         ++i;
     return text.substr(b, i - b);
 }
@@ -52,7 +53,8 @@ Proofs scan_proofs() {
         const std::string text = read(e.path());
         // Declarations at the start of a line (after blanks).
         for (const char* word : {"Theorem", "Lemma", "Corollary", "Proposition"}) {
-            for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+            for (std::size_t at = text.find(word); at != std::string::npos;
+                 at = text.find(word, at + 1)) {
                 std::size_t b = at;
                 while (b > 0 && (text[b - 1] == ' ' || text[b - 1] == '\t')) --b;
                 if (b > 0 && text[b - 1] != '\n') continue;
@@ -62,7 +64,8 @@ Proofs scan_proofs() {
         }
         if (e.path().filename() == "Assumptions.v") {
             const std::string word = "Print Assumptions";
-            for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+            for (std::size_t at = text.find(word); at != std::string::npos;
+                 at = text.find(word, at + 1)) {
                 const std::string name = name_after(text, at, word.size());
                 if (!name.empty()) p.printed.insert(name);
             }
@@ -73,7 +76,8 @@ Proofs scan_proofs() {
 
 }  // namespace
 
-TEST_CASE("registry: every rule's theorems exist in proofs/ and are checked closed by Assumptions.v") {
+TEST_CASE(
+    "registry: every rule's theorems exist in proofs/ and are checked closed by Assumptions.v") {
     const Proofs proofs = scan_proofs();
     REQUIRE(proofs.declared.size() > 50);
     REQUIRE(proofs.printed.size() > 50);
@@ -91,11 +95,13 @@ TEST_CASE("registry: every rule's theorems exist in proofs/ and are checked clos
             CHECK(rule->safe);
             bool complete = false;
             for (const std::string& t : rule->theorems)
-                complete = complete || t.find("complete") != std::string::npos || t.find("corrected") != std::string::npos;
+                complete = complete || t.find("complete") != std::string::npos ||
+                           t.find("corrected") != std::string::npos;
             CHECK(complete);
         }
         // An unsafe reproduction names the refutation it reproduces (but the test-only one).
-        if (!rule->safe && rule->name != "unsafe_dropped_constraint") CHECK(!rule->theorems.empty());
+        if (!rule->safe && rule->name != "unsafe_dropped_constraint")
+            CHECK(!rule->theorems.empty());
     }
 }
 
@@ -112,5 +118,6 @@ TEST_CASE("proof log: SHA-256 of the FIPS 180-4 test vectors") {
     CHECK(sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
     CHECK(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
           "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-    CHECK(sha256_hex(std::string(1000000, 'a')) == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+    CHECK(sha256_hex(std::string(1000000, 'a')) ==
+          "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }

@@ -6,7 +6,8 @@
 // failure in full; exit 0 when all pass. docs/input.md lists what the cases cover.
 //
 //   hostile_runner CASES.json --hocbs BIN --validate BIN --fixtures DIR
-//                  [--group G] [--case NAME] [--groups G1,G2,...] [--shard I/N] [--list] [--sanitized]
+//                  [--group G] [--case NAME] [--groups G1,G2,...] [--shard I/N] [--list]
+//                  [--sanitized]
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -38,10 +39,10 @@ struct Case {
     std::vector<int> exits;
     std::vector<std::string> unchanged;  // empty: every fixture file
     bool all_fixtures_unchanged = true;
-    bool one_line = true;  // with exit 2: exactly one line on stderr
-    double max_seconds = 0;      // 0: no bound (only the hang timeout)
-    double timeout_s = 60;       // killed (and failed as a hang) after this
-    long long max_rss_mb = 0;    // 0: not checked
+    bool one_line = true;      // with exit 2: exactly one line on stderr
+    double max_seconds = 0;    // 0: no bound (only the hang timeout)
+    double timeout_s = 60;     // killed (and failed as a hang) after this
+    long long max_rss_mb = 0;  // 0: not checked
     bool skip_sanitized = false;
 };
 
@@ -100,9 +101,10 @@ std::vector<Case> load(const json& j) {
         for (const std::string& v : values) {
             Case k;
             k.group = "numbers";
-            k.name = std::string(n.at("cmd")).substr(0, std::string(n.at("cmd")).find(" -")) + " " + option + " " +
-                     (v.empty() ? "''" : v);
-            k.name = replace_all(replace_all(k.name, "{hocbs} ", "hocbs "), "{validate} ", "mapf-validate ");
+            k.name = std::string(n.at("cmd")).substr(0, std::string(n.at("cmd")).find(" -")) + " " +
+                     option + " " + (v.empty() ? "''" : v);
+            k.name = replace_all(replace_all(k.name, "{hocbs} ", "hocbs "), "{validate} ",
+                                 "mapf-validate ");
             k.cmd = std::string(n.at("cmd")) + " " + option + " " + shell_quote(v);
             k.exits = {2};
             k.stderr_has = shown + ": expected ";
@@ -158,7 +160,8 @@ Outcome run_shell(const std::string& command, const fs::path& dir, double timeou
     }
     ::kill(-pid, SIGKILL);  // leftovers of the group
     // (wait4's ru_maxrss is the largest of the shell and the processes it waited for.)
-    o.exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    o.exit = WIFEXITED(status) ? WEXITSTATUS(status)
+                               : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     o.out = read(out_file);
     o.err = read(err_file);
     fs::remove(out_file);
@@ -170,7 +173,8 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
     std::map<std::string, std::string> files;
     for (const auto& e : fs::directory_iterator(dir)) {
         std::error_code ec;
-        if (e.is_regular_file(ec) && !e.is_symlink(ec)) files[e.path().filename().string()] = read(e.path());
+        if (e.is_regular_file(ec) && !e.is_symlink(ec))
+            files[e.path().filename().string()] = read(e.path());
     }
     return files;
 }
@@ -178,8 +182,8 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 std::string excerpt(const std::string& s) { return s.size() > 600 ? s.substr(0, 600) + "..." : s; }
 
 // Runs one case; returns "" when it passes, else what went wrong.
-std::string run_case(const Case& c, const std::map<std::string, std::string>& vars, const fs::path& fixtures,
-                     const fs::path& root, int index) {
+std::string run_case(const Case& c, const std::map<std::string, std::string>& vars,
+                     const fs::path& fixtures, const fs::path& root, int index) {
     const fs::path dir = root / ("case-" + std::to_string(index));
     fs::create_directories(dir);
     for (const auto& e : fs::directory_iterator(fixtures))
@@ -190,7 +194,8 @@ std::string run_case(const Case& c, const std::map<std::string, std::string>& va
     };
     if (!c.setup.empty()) {
         const Outcome s = run_shell(expand(c.setup), dir, 60);
-        if (s.exit != 0) return "setup failed (exit " + std::to_string(s.exit) + "): " + excerpt(s.err);
+        if (s.exit != 0)
+            return "setup failed (exit " + std::to_string(s.exit) + "): " + excerpt(s.err);
     }
     const std::map<std::string, std::string> before = snapshot(dir);
     const Outcome o = run_shell(expand(c.cmd), dir, c.timeout_s);
@@ -213,29 +218,35 @@ std::string run_case(const Case& c, const std::map<std::string, std::string>& va
         problems.push_back("stdout has '" + c.stdout_lacks + "'");
     if (c.one_line && o.exit == 2 && std::count(o.err.begin(), o.err.end(), '\n') != 1)
         problems.push_back("stderr is not exactly one line");
-    if (o.err.find("AddressSanitizer") != std::string::npos || o.err.find("runtime error:") != std::string::npos ||
+    if (o.err.find("AddressSanitizer") != std::string::npos ||
+        o.err.find("runtime error:") != std::string::npos ||
         o.err.find("terminate called") != std::string::npos)
         problems.push_back("crashed (sanitizer report or uncaught exception)");
     if (c.max_seconds > 0 && o.seconds > c.max_seconds)
-        problems.push_back("took " + std::to_string(o.seconds) + " s, more than " + std::to_string(c.max_seconds));
+        problems.push_back("took " + std::to_string(o.seconds) + " s, more than " +
+                           std::to_string(c.max_seconds));
     if (c.max_rss_mb > 0 && o.max_rss_kb > c.max_rss_mb * 1024)
-        problems.push_back("peak memory " + std::to_string(o.max_rss_kb / 1024) + " MB, more than " +
-                           std::to_string(c.max_rss_mb));
+        problems.push_back("peak memory " + std::to_string(o.max_rss_kb / 1024) +
+                           " MB, more than " + std::to_string(c.max_rss_mb));
     const std::map<std::string, std::string> after = snapshot(dir);
     std::vector<std::string> watched = c.unchanged;
     if (c.all_fixtures_unchanged)
-        for (const auto& e : fs::directory_iterator(fixtures)) watched.push_back(e.path().filename().string());
+        for (const auto& e : fs::directory_iterator(fixtures))
+            watched.push_back(e.path().filename().string());
     for (const std::string& f : watched) {
         const auto b = before.find(f), a = after.find(f);
         if (b == before.end()) continue;  // not a regular file before (a link, a FIFO)
-        if (a == after.end()) problems.push_back(f + " was removed");
-        else if (a->second != b->second) problems.push_back(f + " was changed");
+        if (a == after.end())
+            problems.push_back(f + " was removed");
+        else if (a->second != b->second)
+            problems.push_back(f + " was changed");
     }
     std::string report;
     for (const std::string& p : problems) report += "\n    " + p;
     if (!report.empty())
-        report += "\n    command: " + expand(c.cmd) + "\n    exit " + std::to_string(o.exit) + ", " +
-                  std::to_string(o.seconds) + " s\n    stdout: " + excerpt(o.out) + "\n    stderr: " + excerpt(o.err);
+        report += "\n    command: " + expand(c.cmd) + "\n    exit " + std::to_string(o.exit) +
+                  ", " + std::to_string(o.seconds) + " s\n    stdout: " + excerpt(o.out) +
+                  "\n    stderr: " + excerpt(o.err);
     std::error_code ec;
     fs::remove_all(dir, ec);
     return report;
@@ -257,16 +268,26 @@ int main(int argc, char** argv) {
             }
             return argv[++i];
         };
-        if (a == "--hocbs") vars["{hocbs}"] = fs::absolute(next()).string();
-        else if (a == "--validate") vars["{validate}"] = fs::absolute(next()).string();
-        else if (a == "--fixtures") fixtures = fs::absolute(next());
-        else if (a == "--group") group = next();
-        else if (a == "--shard") shard = next();
-        else if (a == "--case") only = next();
-        else if (a == "--groups") groups = "," + next() + ",";
-        else if (a == "--list") list = true;
-        else if (a == "--sanitized") sanitized = true;
-        else cases_file = a;
+        if (a == "--hocbs")
+            vars["{hocbs}"] = fs::absolute(next()).string();
+        else if (a == "--validate")
+            vars["{validate}"] = fs::absolute(next()).string();
+        else if (a == "--fixtures")
+            fixtures = fs::absolute(next());
+        else if (a == "--group")
+            group = next();
+        else if (a == "--shard")
+            shard = next();
+        else if (a == "--case")
+            only = next();
+        else if (a == "--groups")
+            groups = "," + next() + ",";
+        else if (a == "--list")
+            list = true;
+        else if (a == "--sanitized")
+            sanitized = true;
+        else
+            cases_file = a;
     }
     std::vector<Case> cases;
     try {
@@ -316,7 +337,8 @@ int main(int argc, char** argv) {
             shard_count = 0;
         }
         if (slash == std::string::npos || shard_count == 0 || shard_index >= shard_count) {
-            std::cerr << "hostile_runner: --shard: expected I/N with 1 <= I <= N, got '" << shard << "'\n";
+            std::cerr << "hostile_runner: --shard: expected I/N with 1 <= I <= N, got '" << shard
+                      << "'\n";
             return 2;
         }
     }

@@ -27,7 +27,9 @@ Instance corridor_swap(int n) {
 
 }  // namespace
 
-TEST_CASE("an allocation that fails anywhere in the search gives memory_limit with the bound, for every base") {
+TEST_CASE(
+    "an allocation that fails anywhere in the search gives memory_limit with the bound, for every "
+    "base") {
     const Instance inst = corridor_swap(14);
     for (const char* name : {"CBS", "ICBS", "CG+hr", "DG", "WDG", "WDG+hrct", "WDG+rct"}) {
         INFO(name);
@@ -47,7 +49,7 @@ TEST_CASE("an allocation that fails anywhere in the search gives memory_limit wi
             }
             ++failed;
             CHECK(r.status == SolveStatus::kMemoryLimit);
-            CHECK(r.lower_bound >= 2 * 13);  // at least the sum of distances...
+            CHECK(r.lower_bound >= 2 * 13);    // at least the sum of distances...
             CHECK(r.lower_bound <= full.soc);  // ... and a sound bound
             CHECK(r.reason.find("out of memory") != std::string::npos);
             CHECK(r.plan.empty());

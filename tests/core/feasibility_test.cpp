@@ -4,9 +4,9 @@
 // against reachable sets computed here and checked against the oracle, RapidCheck
 // properties on random tiny instances for both motion models, and hand-written cases
 // with their reasons.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -368,7 +368,8 @@ bool full_sweep() {
 
 }  // namespace
 
-TEST_CASE("feasibility: placements on small maps agree with the oracle, and so do the reachable sets") {
+TEST_CASE(
+    "feasibility: placements on small maps agree with the oracle, and so do the reachable sets") {
     // The oracle solves each placement on its own (an infeasible one exhausts the joint
     // states), so this sweep is capped: every placement of 2 agents on every map, of 3
     // agents on the maps of up to 6 cells, of 4 on those of up to 5, and every dense one
@@ -384,8 +385,8 @@ TEST_CASE("feasibility: placements on small maps agree with the oracle, and so d
             if (!sparse && !dense) continue;
             for (MotionModel model : kBothModels) {
                 const Sweep s = sweep_with_oracle(family.rows, k, model);
-                INFO(family.name << ", " << k << " agents, " << model_name(model) << ": "
-                                 << s.cases << " placements, " << s.infeasible << " infeasible");
+                INFO(family.name << ", " << k << " agents, " << model_name(model) << ": " << s.cases
+                                 << " placements, " << s.infeasible << " infeasible");
                 CHECK(s.undecided == 0);
                 CHECK(s.first_mismatch == "");
             }
@@ -633,7 +634,8 @@ TEST_CASE("feasibility: goals reached by random legal moves are feasible (proper
                     const Point p = grid.point(c);
                     if (p.x + 1 >= grid.width() || p.y + 1 >= grid.height()) continue;
                     const Cell square[4] = {c, c + 1, c + 1 + grid.width(), c + grid.width()};
-                    if (std::any_of(square, square + 4, [&](Cell q) { return !grid.is_free(q) || occ[q] < 0; }))
+                    if (std::any_of(square, square + 4,
+                                    [&](Cell q) { return !grid.is_free(q) || occ[q] < 0; }))
                         continue;
                     int agents[4];
                     for (int i = 0; i < 4; ++i) agents[i] = occ[square[i]];

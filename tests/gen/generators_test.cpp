@@ -1,8 +1,8 @@
 // The instance generators: well-formedness as properties (RapidCheck), determinism,
 // round trips through the MovingAI writers and readers, and the layouts they promise.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <set>
@@ -29,13 +29,15 @@ std::string problems(const Instance& inst, int agents) {
     if (static_cast<int>(starts.size()) != agents) return "duplicate starts";
     if (static_cast<int>(goals.size()) != agents) return "duplicate goals";
     for (int i = 0; i < agents; ++i) {
-        if (!inst.grid.is_free(inst.starts[i]) || !inst.grid.is_free(inst.goals[i])) return "blocked start or goal";
+        if (!inst.grid.is_free(inst.starts[i]) || !inst.grid.is_free(inst.goals[i]))
+            return "blocked start or goal";
         if (inst.starts[i] == inst.goals[i]) return "an agent starts at its goal";
     }
     const std::vector<int> d = bfs_distances(inst.grid, inst.starts[0]);
     for (int i = 0; i < agents; ++i) {
-        if (d[inst.starts[i]] >= DistanceTable::kUnreachable || d[inst.goals[i]] >= DistanceTable::kUnreachable ||
-            d[inst.starts[i]] < 0 || d[inst.goals[i]] < 0)
+        if (d[inst.starts[i]] >= DistanceTable::kUnreachable ||
+            d[inst.goals[i]] >= DistanceTable::kUnreachable || d[inst.starts[i]] < 0 ||
+            d[inst.goals[i]] < 0)
             return "start or goal outside the component of agent 0's start";
     }
     return "";
@@ -81,18 +83,19 @@ TEST_CASE("the generators' RNG is the same on every platform", "[gen]") {
     }
 }
 
-TEST_CASE("random grids: the obstacle count is round(ratio x cells) with halves up, exactly", "[gen]") {
+TEST_CASE("random grids: the obstacle count is round(ratio x cells) with halves up, exactly",
+          "[gen]") {
     // The case CI once failed on: 0.3 x 45 = 13.5 (the double 0.3 is a little below 0.3,
     // so a floating-point product may give 13.499... or 13.5 depending on the order).
     CHECK(obstacle_count(0.3, 9 * 5) == 14);
     CHECK(obstacle_count(0.3, 5 * 9) == 14);
-    CHECK(obstacle_count(0.25, 10) == 3);    // 2.5
+    CHECK(obstacle_count(0.25, 10) == 3);        // 2.5
     CHECK(obstacle_count(0.2, 32 * 32) == 205);  // 204.8
-    CHECK(obstacle_count(0.15, 10) == 2);    // 1.5
-    CHECK(obstacle_count(0.05, 30) == 2);    // 1.5
+    CHECK(obstacle_count(0.15, 10) == 2);        // 1.5
+    CHECK(obstacle_count(0.05, 30) == 2);        // 1.5
     CHECK(obstacle_count(0.0, 400) == 0);
     CHECK(obstacle_count(0.999999999, 4096 * 4096) == 16777216);  // 16777215.98...
-    CHECK(obstacle_count(0.1, 4096 * 4096) == 1677722);             // 1677721.6
+    CHECK(obstacle_count(0.1, 4096 * 4096) == 1677722);           // 1677721.6
     // The generator places exactly that many.
     const Instance inst = generate_random({9, 5, 0.3, 3}, 7);
     CHECK(inst.grid.num_cells() - inst.grid.num_free() == 14);
@@ -112,7 +115,8 @@ TEST_CASE("random grids: generated instances are well formed", "[gen][property]"
             inst = generate_random(p, seed);
         } catch (const std::invalid_argument& e) {
             // Only when the largest component is too small: the message says so.
-            RC_ASSERT(std::string(e.what()).find("largest connected component") != std::string::npos);
+            RC_ASSERT(std::string(e.what()).find("largest connected component") !=
+                      std::string::npos);
             return;
         }
         RC_ASSERT(problems(inst, p.agents) == "");
@@ -143,7 +147,8 @@ TEST_CASE("random grids: starts and goals are in the largest component", "[gen][
         const Grid& g = inst.grid;
         std::vector<int> d = bfs_distances(g, inst.starts[0]);
         int mine = 0;
-        for (Cell c = 0; c < g.num_cells(); ++c) mine += (g.is_free(c) && d[c] < DistanceTable::kUnreachable && d[c] >= 0) ? 1 : 0;
+        for (Cell c = 0; c < g.num_cells(); ++c)
+            mine += (g.is_free(c) && d[c] < DistanceTable::kUnreachable && d[c] >= 0) ? 1 : 0;
         std::vector<bool> seen(static_cast<std::size_t>(g.num_cells()), false);
         for (Cell c = 0; c < g.num_cells(); ++c) {
             if (!g.is_free(c) || seen[c]) continue;
@@ -246,7 +251,8 @@ TEST_CASE("the default warehouse is the 31x79-w5 map of the CBS papers", "[gen]"
     const Instance w = generate_warehouse({}, 1);
     CHECK(w.grid.width() == 79);
     CHECK(w.grid.height() == 31);
-    const std::string path = std::string(HOCBS_BENCHMARKS_DIR) + "/warehouse-cbs/31x79-w5/31x79-w5.map";
+    const std::string path =
+        std::string(HOCBS_BENCHMARKS_DIR) + "/warehouse-cbs/31x79-w5/31x79-w5.map";
     if (!std::filesystem::exists(path)) {
         WARN("SKIPPED: " << path << " is absent (see docs/benchmarks.md)");
         return;
@@ -257,7 +263,8 @@ TEST_CASE("the default warehouse is the 31x79-w5 map of the CBS papers", "[gen]"
 TEST_CASE("bad generator parameters are rejected with a message naming them", "[gen]") {
     CHECK_THROWS_WITH(generate_random({0, 20, 0.3, 5}, 1), Catch::Contains("width"));
     CHECK_THROWS_WITH(generate_random({20, 20, 1.0, 5}, 1), Catch::Contains("obstacles"));
-    CHECK_THROWS_WITH(generate_random({3, 3, 0.0, 9}, 1), Catch::Contains("need at least 10 free cells"));
+    CHECK_THROWS_WITH(generate_random({3, 3, 0.0, 9}, 1),
+                      Catch::Contains("need at least 10 free cells"));
     CHECK_THROWS_WITH(generate_empty({4, 4, 0}, 1), Catch::Contains("agents must be at least 1"));
     WarehouseParams w;
     w.agents = 1000;

@@ -41,8 +41,9 @@ std::string map_name_of(const fs::path& scen) {
 TEST_CASE("benchmarks: every map and the first scenario of each map parse") {
     const fs::path dir = benchmarks_dir();
     if (!fs::is_directory(dir)) {
-        WARN("SKIPPED: benchmark folder " << dir << " not found (set HOCBS_BENCHMARKS; data "
-                                                    "from movingai.com/benchmarks/mapf)");
+        WARN("SKIPPED: benchmark folder " << dir
+                                          << " not found (set HOCBS_BENCHMARKS; data "
+                                             "from movingai.com/benchmarks/mapf)");
         return;
     }
     std::map<std::string, fs::path> maps;

@@ -99,7 +99,8 @@ TEST_CASE("malformed scenarios are rejected with file:line and an exact message"
     const ScenCase cases[] = {
         {"", 1, "bad.scen:1: empty file: expected 'version 1'"},
         {"0\tg.map\t3\t2\t0\t0\t2\t1\t0\n", 1,
-         "bad.scen:1: expected 'version 1' as the first line, got '0\\tg.map\\t3\\t2\\t0\\t0\\t2\\t1\\t0'"},
+         "bad.scen:1: expected 'version 1' as the first line, got "
+         "'0\\tg.map\\t3\\t2\\t0\\t0\\t2\\t1\\t0'"},
         {"version 2\n", 1,
          "bad.scen:1: unsupported scenario version 'version 2' (expected 'version 1')"},
         {"version 1\n0\tg.map\t3\t2\t0\t0\t2\n", 1,

@@ -23,8 +23,8 @@ TEST_CASE("map: the default blocked set is @OTW, free are . G S; the set is an o
     CHECK(g.num_free() == 3);
     CHECK(g.is_free(Point{1, 0}));
     CHECK(g.is_free(Point{2, 0}));
-    const Grid lacam = parse_map("type octile\nheight 1\nwidth 7\nmap\n.GS@OTW", "g.map",
-                                 MapReadOptions{"@T"});
+    const Grid lacam =
+        parse_map("type octile\nheight 1\nwidth 7\nmap\n.GS@OTW", "g.map", MapReadOptions{"@T"});
     CHECK(lacam.num_free() == 5);
     const Grid cbsh = parse_map("type octile\nheight 1\nwidth 7\nmap\n.GS@OTW", "g.map",
                                 MapReadOptions{"GS@OTW"});
@@ -52,8 +52,7 @@ TEST_CASE("scen: version 1 and 1.0, tabs, the first k rows, column 9 ignored") {
     CHECK(rows[0].goal == Point{2, 1});
     CHECK(rows[1].start == Point{2, 0});
     CHECK(rows[1].line == 3);
-    CHECK(parse_scen("version 1\r\n0\tg.map\t3\t2\t0\t0\t2\t1\t0\r\n", "g.scen", g, 1).size() ==
-          1);
+    CHECK(parse_scen("version 1\r\n0\tg.map\t3\t2\t0\t0\t2\t1\t0\r\n", "g.scen", g, 1).size() == 1);
     // Space-separated rows are accepted too.
     CHECK(parse_scen("version 1\n0 g.map 3 2 0 0 2 1 2.5\n", "g.scen", g, 1).size() == 1);
 }

@@ -54,7 +54,8 @@ std::vector<std::string> rows(const mapfv::Grid& g) {
 
 }  // namespace
 
-TEST_CASE("text conventions: both map readers take or refuse each fixture alike, with the same grid") {
+TEST_CASE(
+    "text conventions: both map readers take or refuse each fixture alike, with the same grid") {
     const std::vector<std::string> plain = rows(read_map((kDir / "plain.map").string()));
     const std::vector<fs::path> maps = fixtures(".map");
     REQUIRE(maps.size() >= 10);
@@ -85,7 +86,9 @@ TEST_CASE("text conventions: both map readers take or refuse each fixture alike,
     }
 }
 
-TEST_CASE("text conventions: both scenario readers take or refuse each fixture alike, with the same agents") {
+TEST_CASE(
+    "text conventions: both scenario readers take or refuse each fixture alike, with the same "
+    "agents") {
     const Grid grid = read_map((kDir / "plain.map").string());
     const mapfv::Grid their_grid = mapfv::read_map(kDir / "plain.map");
     const std::vector<fs::path> scens = fixtures(".scen");
@@ -129,9 +132,13 @@ TEST_CASE("readers: a directory, an endless binary stream and a pipe") {
     CHECK_THROWS_WITH(read_map("/dev/zero"), "/dev/zero:1: not a text file (a NUL byte)");
     CHECK_THROWS_WITH(mapfv::read_map("/dev/zero"), "/dev/zero:1: not a text file (a NUL byte)");
     // The NUL is reported at its line.
-    CHECK_THROWS_WITH(read_map((kDir / "reject-nul.map").string()), Catch::Contains("reject-nul.map:7: not a text file"));
-    CHECK_THROWS_WITH(mapfv::read_map(kDir / "reject-nul.map"), Catch::Contains("reject-nul.map:7: not a text file"));
+    CHECK_THROWS_WITH(read_map((kDir / "reject-nul.map").string()),
+                      Catch::Contains("reject-nul.map:7: not a text file"));
+    CHECK_THROWS_WITH(mapfv::read_map(kDir / "reject-nul.map"),
+                      Catch::Contains("reject-nul.map:7: not a text file"));
     // A size limit, checked while reading (so an endless stream cannot fill memory).
-    CHECK_THROWS_WITH(read_file((kDir / "plain.map").string(), 10), Catch::Contains("is larger than"));
-    CHECK_THROWS_WITH(mapfv::read_text_file(kDir / "plain.map", 10), Catch::Contains("is larger than"));
+    CHECK_THROWS_WITH(read_file((kDir / "plain.map").string(), 10),
+                      Catch::Contains("is larger than"));
+    CHECK_THROWS_WITH(mapfv::read_text_file(kDir / "plain.map", 10),
+                      Catch::Contains("is larger than"));
 }

@@ -21,7 +21,8 @@ struct Scratch {
     fs::path dir;
     Scratch() {
         dir = fs::temp_directory_path() /
-              ("hocbs-subprocess-test-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+              ("hocbs-subprocess-test-" +
+               std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
         fs::create_directories(dir);
     }
     ~Scratch() {
@@ -58,8 +59,10 @@ TEST_CASE("subprocess: at the deadline the whole process group is killed") {
     // A background grandchild that would outlive its shell if only the shell were killed.
     const std::string marker = (s.dir / "survived").string();
     const auto started = std::chrono::steady_clock::now();
-    const process::Outcome r = shell("(sleep 2; touch " + process::shell_quote(marker) + ") & sleep 30", s, 0.3);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const process::Outcome r =
+        shell("(sleep 2; touch " + process::shell_quote(marker) + ") & sleep 30", s, 0.3);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     CHECK(r.timed_out);
     CHECK(r.signaled);
     CHECK(wall < 10);
@@ -78,7 +81,8 @@ TEST_CASE("subprocess: one file for both streams, a working directory, PATH look
     c.working_dir = s.dir / "work";
     const process::Outcome r = process::run(c);
     CHECK(r.exited_ok());
-    CHECK(read_small_file(s.dir / "both.txt") == "one\ntwo\n" + fs::canonical(s.dir / "work").string() + "\n");
+    CHECK(read_small_file(s.dir / "both.txt") ==
+          "one\ntwo\n" + fs::canonical(s.dir / "work").string() + "\n");
     CHECK(r.peak_memory_bytes > 0);
 }
 
@@ -99,7 +103,8 @@ TEST_CASE("subprocess: a program that cannot be run exits 127 and says why") {
 
 TEST_CASE("subprocess: shell_quote survives /bin/sh") {
     Scratch s;
-    for (const std::string word : {"plain/path-1.map", "it's here", "", "a b\tc", "$HOME `x` \"q\" \\ *?"}) {
+    for (const std::string word :
+         {"plain/path-1.map", "it's here", "", "a b\tc", "$HOME `x` \"q\" \\ *?"}) {
         INFO(word);
         const process::Outcome r = shell("printf %s " + process::shell_quote(word), s);
         CHECK(r.exited_ok());

@@ -3,9 +3,9 @@
 // the solver), with the oracle's optimum; the unsafe reproductions that return a wrong
 // optimum write certificates the checker rejects; and no mutated certificate verifies
 // a false statement.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <set>
 
@@ -22,8 +22,9 @@ namespace {
 
 std::vector<std::string> variants_under_test() {
     std::vector<std::string> names = variant_names();
-    for (const char* extra : {"ICBS+h!full-id", "WDG+hrct!no-bp", "CBS!bp", "WDG+hrct!pair-nodes=1",
-                              "WDG+hrct!no-pseudo", "WDG+hrct!headon-first", "WDG+hrct!no-feasibility"})
+    for (const char* extra :
+         {"ICBS+h!full-id", "WDG+hrct!no-bp", "CBS!bp", "WDG+hrct!pair-nodes=1",
+          "WDG+hrct!no-pseudo", "WDG+hrct!headon-first", "WDG+hrct!no-feasibility"})
         names.push_back(extra);
     return names;
 }
@@ -32,7 +33,8 @@ std::optional<long long> optimum_of(const Instance& inst, bool& decided) {
     mapfv::OracleOptions options;
     options.max_expansions = 2'000'000;
     const mapfv::OracleResult o = mapfv::solve_optimal(to_mapfv(inst), options);
-    decided = o.status == mapfv::OracleStatus::optimal || o.status == mapfv::OracleStatus::infeasible;
+    decided =
+        o.status == mapfv::OracleStatus::optimal || o.status == mapfv::OracleStatus::infeasible;
     if (o.status == mapfv::OracleStatus::optimal) return o.soc;
     return std::nullopt;
 }
@@ -56,7 +58,8 @@ TEST_CASE("certificates: every variant's certificate verifies, with the oracle's
                 RC_ASSERT(c.result.status == SolveStatus::kInfeasible || c.result.proof_tree < 0);
                 continue;
             }
-            const auto r = check_certificate(c, c.certificate, static_cast<std::size_t>(inst.num_agents()));
+            const auto r =
+                check_certificate(c, c.certificate, static_cast<std::size_t>(inst.num_agents()));
             RC_LOG() << v << ": " << r.summary() << "\n";
             RC_ASSERT(r.verified());
             if (c.result.status == SolveStatus::kOptimal) {
@@ -70,14 +73,17 @@ TEST_CASE("certificates: every variant's certificate verifies, with the oracle's
     });
 }
 
-TEST_CASE("certificates: a guarded late rectangle (!rect-late, not proved) is rejected, the rest verifies") {
+TEST_CASE(
+    "certificates: a guarded late rectangle (!rect-late, not proved) is rejected, the rest "
+    "verifies") {
     rc::prop("WDG+hrct!rect-late", [] {
         const Instance inst = (*tiny_instance()).instance;
         Limits limits;
         limits.node_limit = 2000;
         const Certified c = certified_solve(inst, "WDG+hrct!rect-late", limits);
         RC_PRE(!c.certificate.empty());
-        const auto r = check_certificate(c, c.certificate, static_cast<std::size_t>(inst.num_agents()));
+        const auto r =
+            check_certificate(c, c.certificate, static_cast<std::size_t>(inst.num_agents()));
         const bool guarded = c.certificate.find("\"rectangle_guarded\"") != std::string::npos;
         RC_CLASSIFY(guarded, "a guarded rectangle");
         if (guarded) {
@@ -92,14 +98,16 @@ TEST_CASE("certificates: a guarded late rectangle (!rect-late, not proved) is re
 TEST_CASE("certificates: an unsafe reproduction's wrong optimum is rejected by the checker") {
     // Every unsafe reproduction on seeded tiny instances: where it answers a wrong
     // optimum, its certificate must be rejected; wherever it used its unsafe rule, too.
-    for (const char* variant : {"ICBS+h!unsafe:no-additional-nodes", "WDG+h!unsafe:lemma4-as-printed",
-                                "CBS!unsafe:dropped-constraint", "WDG+r!unsafe:rectangle-unguarded"}) {
+    for (const char* variant :
+         {"ICBS+h!unsafe:no-additional-nodes", "WDG+h!unsafe:lemma4-as-printed",
+          "CBS!unsafe:dropped-constraint", "WDG+r!unsafe:rectangle-unguarded"}) {
         INFO(variant);
         int wrong = 0, unsafe_used = 0;
         for (std::uint64_t seed = 1; seed <= 400 && wrong < 2; ++seed) {
             audit::SeededChoices choices(seed);
             const std::optional<Instance> inst =
-                seed % 2 ? std::optional<Instance>(audit::tiny_grid(choices)) : audit::corridor_with_pockets(choices);
+                seed % 2 ? std::optional<Instance>(audit::tiny_grid(choices))
+                         : audit::corridor_with_pockets(choices);
             if (!inst || !inst->structural_problem().empty()) continue;
             bool decided = false;
             const std::optional<long long> optimum = optimum_of(*inst, decided);
@@ -108,8 +116,10 @@ TEST_CASE("certificates: an unsafe reproduction's wrong optimum is rejected by t
             limits.node_limit = 300;
             const Certified c = certified_solve(*inst, variant, limits);
             if (c.certificate.empty()) continue;
-            const auto r = check_certificate(c, c.certificate, static_cast<std::size_t>(inst->num_agents()));
-            const bool is_wrong = c.result.status == SolveStatus::kOptimal && (!optimum || c.result.soc != *optimum);
+            const auto r =
+                check_certificate(c, c.certificate, static_cast<std::size_t>(inst->num_agents()));
+            const bool is_wrong =
+                c.result.status == SolveStatus::kOptimal && (!optimum || c.result.soc != *optimum);
             const bool used = c.certificate.find("\"unsafe_") != std::string::npos;
             INFO("seed " << seed << ": " << r.summary());
             if (is_wrong) {
@@ -124,7 +134,8 @@ TEST_CASE("certificates: an unsafe reproduction's wrong optimum is rejected by t
         }
         // The reproductions of known counterexamples are found (the unguarded rectangle
         // has none yet: only its use of the unsafe rule is checked).
-        if (std::string(variant).find("rectangle") == std::string::npos) CHECK(wrong + unsafe_used > 0);
+        if (std::string(variant).find("rectangle") == std::string::npos)
+            CHECK(wrong + unsafe_used > 0);
     }
 }
 
@@ -134,15 +145,18 @@ TEST_CASE("certificates: no mutant verifies a false statement, and most mutants 
         bool decided = false;
         const std::optional<long long> optimum = optimum_of(inst, decided);
         RC_PRE(decided);
-        const std::string variant = *rc::gen::element<std::string>("CBS", "ICBS", "ICBS+h", "CG+hr", "WDG+hrct", "WDG+rct");
+        const std::string variant =
+            *rc::gen::element<std::string>("CBS", "ICBS", "ICBS+h", "CG+hr", "WDG+hrct", "WDG+rct");
         Limits limits;
         limits.node_limit = *rc::gen::element(3, 2000);  // also lower-bound certificates
         const Certified c = certified_solve(inst, variant, limits);
         RC_PRE(!c.certificate.empty());
-        const Mutation kind = *rc::gen::element(Mutation::kConstraint, Mutation::kDropChild, Mutation::kSwapRule,
-                                                Mutation::kRaiseBound, Mutation::kClaim);
-        const std::optional<std::string> mutant =
-            mutate(c.certificate, kind, [](std::size_t n) { return *rc::gen::inRange<std::size_t>(0, n); });
+        const Mutation kind =
+            *rc::gen::element(Mutation::kConstraint, Mutation::kDropChild, Mutation::kSwapRule,
+                              Mutation::kRaiseBound, Mutation::kClaim);
+        const std::optional<std::string> mutant = mutate(c.certificate, kind, [](std::size_t n) {
+            return *rc::gen::inRange<std::size_t>(0, n);
+        });
         RC_PRE(mutant.has_value());
         const auto r = check_certificate(c, *mutant, static_cast<std::size_t>(inst.num_agents()));
         RC_CLASSIFY(r.verified(), "the mutant still verifies");
@@ -159,11 +173,13 @@ TEST_CASE("certificates: the mutations have teeth (a raised claim is always reje
         INFO(v);
         const Certified c = certified_solve(inst, v, Limits{});
         REQUIRE(!c.certificate.empty());
-        const auto mutant = mutate(c.certificate, Mutation::kClaim, [](std::size_t) { return std::size_t{0}; });
+        const auto mutant =
+            mutate(c.certificate, Mutation::kClaim, [](std::size_t) { return std::size_t{0}; });
         REQUIRE(mutant);
         const auto r = check_certificate(c, *mutant, static_cast<std::size_t>(inst.num_agents()));
         CHECK(!r.verified());
-        CHECK(check_certificate(c, c.certificate, static_cast<std::size_t>(inst.num_agents())).verified());
+        CHECK(check_certificate(c, c.certificate, static_cast<std::size_t>(inst.num_agents()))
+                  .verified());
     }
 }
 

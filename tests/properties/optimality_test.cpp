@@ -6,9 +6,9 @@
 #include <map>
 #include <memory>
 
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "audit/validation.hpp"
 #include "cbs/search.hpp"
@@ -19,8 +19,8 @@ using namespace hocbs;
 namespace {
 
 // Every variant of the table, plus the full head-on identification on the two
-// variants that differ most (with and without a heuristic), and bypass switched; that the acceleration
-// gives the same classes everywhere is its own property (theorem1_test.cpp).
+// variants that differ most (with and without a heuristic), and bypass switched; that the
+// acceleration gives the same classes everywhere is its own property (theorem1_test.cpp).
 std::vector<std::string> variants_under_test() {
     std::vector<std::string> names = variant_names();
     names.push_back("ICBS+h!full-id");
@@ -52,8 +52,8 @@ std::vector<std::string> variants_under_test() {
 // With `strict`, reaching a limit on a solvable instance is a failure
 // (completeness); otherwise it is allowed when the reported lower bound is sound.
 std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle,
-                         const std::string& variant, long long node_limit = 20000, bool strict = true,
-                         bool* solved = nullptr) {
+                         const std::string& variant, long long node_limit = 20000,
+                         bool strict = true, bool* solved = nullptr) {
     const auto config = config_from_name(variant);
     if (!config) return "unknown variant " + variant;
     Limits limits;
@@ -65,7 +65,8 @@ std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle
     const Result r = solve(inst, *config, limits);
     if (solved) *solved = r.status == SolveStatus::kOptimal;
     if (oracle.status == mapfv::OracleStatus::infeasible) {
-        if (r.status == SolveStatus::kOptimal) return variant + " returned a plan for an infeasible instance";
+        if (r.status == SolveStatus::kOptimal)
+            return variant + " returned a plan for an infeasible instance";
         return "";
     }
     if (r.status != SolveStatus::kOptimal) {
@@ -75,7 +76,8 @@ std::string disagreement(const Instance& inst, const mapfv::OracleResult& oracle
                std::to_string(r.lower_bound) + ", oracle soc " + std::to_string(oracle.soc) + ")";
     }
     if (r.soc != oracle.soc)
-        return variant + " soc " + std::to_string(r.soc) + " != optimal " + std::to_string(oracle.soc);
+        return variant + " soc " + std::to_string(r.soc) + " != optimal " +
+               std::to_string(oracle.soc);
     const mapfv::Report report = validate_result(inst, r);
     if (!report.valid()) return variant + " plan rejected: " + first_violation(report);
     if (r.lower_bound != r.soc) return variant + " lower bound differs from soc";
@@ -112,18 +114,20 @@ auto optimality_property(std::vector<std::string> variants, rc::Gen<test::TinyIn
         // at the limit is allowed with a sound lower bound, and the limit is the 2,000
         // nodes of the other properties that allow one.
         constexpr long long kStrictGap = 8;
-        const bool within_gap = oracle.status != mapfv::OracleStatus::optimal ||
-                                oracle.soc - DistanceTable(t.instance).sum_of_distances() <= kStrictGap;
+        const bool within_gap =
+            oracle.status != mapfv::OracleStatus::optimal ||
+            oracle.soc - DistanceTable(t.instance).sum_of_distances() <= kStrictGap;
         RC_CLASSIFY(strict && !within_gap, "optimum far above the distances: a limit stop allowed");
         for (const std::string& v : variants) {
             // Plain CBS (no conflict prioritisation) needs exponentially many nodes on
             // corridors; it must be right when it answers, and sound when it stops.
             const bool plain = !config_from_name(v)->prioritize_conflicts;
             bool solved = false;
-            const std::string problem =
-                disagreement(t.instance, oracle, v,
-                             plain ? std::min(node_limit, 3000LL) : within_gap ? node_limit : std::min(node_limit, 2000LL),
-                             strict && !plain && within_gap, &solved);
+            const std::string problem = disagreement(t.instance, oracle, v,
+                                                     plain        ? std::min(node_limit, 3000LL)
+                                                     : within_gap ? node_limit
+                                                                  : std::min(node_limit, 2000LL),
+                                                     strict && !plain && within_gap, &solved);
             RC_ASSERT(problem == "");
             if (counts && oracle.status == mapfv::OracleStatus::optimal) {
                 auto& [tried, done] = (*counts)[v];
@@ -133,7 +137,6 @@ auto optimality_property(std::vector<std::string> variants, rc::Gen<test::TinyIn
         }
     };
 }
-
 
 // Prints each variant's solved fraction and requires at least `min_fraction` of the
 // solvable cases for the variants with conflict prioritisation (plain CBS: half of it).
@@ -172,31 +175,38 @@ namespace {
 std::vector<std::string> half_of_the_variants(int which) {
     std::vector<std::string> half;  // every other one: the slow WDG variants are adjacent
     const std::vector<std::string> all = variants_under_test();
-    for (std::size_t i = static_cast<std::size_t>(which); i < all.size(); i += 2) half.push_back(all[i]);
+    for (std::size_t i = static_cast<std::size_t>(which); i < all.size(); i += 2)
+        half.push_back(all[i]);
     return half;
 }
 }  // namespace
 
-TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle), first half") {
+TEST_CASE(
+    "properties: every variant is optimal on corridors with pockets (vs the oracle), first half") {
     auto counts = std::make_shared<SolvedCounts>();
     rc::prop("corridors with side pockets",
-             optimality_property(half_of_the_variants(0), test::corridor_with_pockets(), 2000, false, counts));
+             optimality_property(half_of_the_variants(0), test::corridor_with_pockets(), 2000,
+                                 false, counts));
     require_solved_fractions(*counts, 0.75);
 }
 
-TEST_CASE("properties: every variant is optimal on corridors with pockets (vs the oracle), second half") {
+TEST_CASE(
+    "properties: every variant is optimal on corridors with pockets (vs the oracle), second half") {
     auto counts = std::make_shared<SolvedCounts>();
     rc::prop("corridors with side pockets",
-             optimality_property(half_of_the_variants(1), test::corridor_with_pockets(), 2000, false, counts));
+             optimality_property(half_of_the_variants(1), test::corridor_with_pockets(), 2000,
+                                 false, counts));
     require_solved_fractions(*counts, 0.75);
 }
 
 // With 4-5 agents a variant may stop at the node limit with a sound lower bound; every
 // answer it gives must be optimal and valid.
-TEST_CASE("properties: every variant is optimal on tiny grids with up to 5 agents (vs the oracle)") {
+TEST_CASE(
+    "properties: every variant is optimal on tiny grids with up to 5 agents (vs the oracle)") {
     auto counts = std::make_shared<SolvedCounts>();
-    rc::prop("random grids 1x2..6x6, 1-5 agents",
-             optimality_property(variants_under_test(), test::tiny_instance(5), 2000, false, counts));
+    rc::prop(
+        "random grids 1x2..6x6, 1-5 agents",
+        optimality_property(variants_under_test(), test::tiny_instance(5), 2000, false, counts));
     require_solved_fractions(*counts, 0.75);
 }
 
@@ -250,15 +260,17 @@ TEST_CASE("properties have teeth: the unsafe reproductions are caught by the opt
     // Each check runs at most 500 cases with a fixed seed; the property must fail.
     for (std::uint64_t seed : {1, 2, 3}) {
         CHECK(test::property_fails(optimality_property({"ICBS+h!unsafe:no-additional-nodes"},
-                                                 test::corridor_with_pockets()),
-                             500, seed));
+                                                       test::corridor_with_pockets()),
+                                   500, seed));
         // A split whose second child drops its constraint never resolves the conflict (the
-    // search stalls at the node limit on a solvable instance).
-        CHECK(test::property_fails(optimality_property({"ICBS!unsafe:dropped-constraint"}, test::tiny_instance(3), 300),
-                             500, seed));
+        // search stalls at the node limit on a solvable instance).
+        CHECK(test::property_fails(
+            optimality_property({"ICBS!unsafe:dropped-constraint"}, test::tiny_instance(3), 300),
+            500, seed));
     }
     // And the safe variants pass the very same property with the same budget.
-    CHECK_FALSE(test::property_fails(optimality_property({"ICBS+h"}, test::corridor_with_pockets()), 200, 1));
+    CHECK_FALSE(test::property_fails(optimality_property({"ICBS+h"}, test::corridor_with_pockets()),
+                                     200, 1));
 }
 
 TEST_CASE("properties: the corridor instance of Coq's graph G2 (regression)") {

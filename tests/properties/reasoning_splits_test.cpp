@@ -3,21 +3,21 @@
 // during a search is checked by enumeration up to a horizon: every pair of
 // conflict-free paths of the two agents (each from its start to its goal, staying
 // there) that obey the node's constraints satisfies at least one child's constraints,
-// and every child excludes the node's current pair of paths. The split rules of the reasoning modules are not
-// constraint patterns (barriers, ranges, lengths), so this checks them where
+// and every child excludes the node's current pair of paths. The split rules of the reasoning
+// modules are not constraint patterns (barriers, ranges, lengths), so this checks them where
 // split_lemmas_test.cpp cannot; the unsafe head-on reproductions show the check has
 // teeth (the unguarded rectangle split has not been caught yet: "[.explore]").
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <map>
 
-#include "ct/ct_node.hpp"
 #include "cbs/search.hpp"
-#include "ct/split.hpp"
 #include "core/distance_table.hpp"
+#include "ct/ct_node.hpp"
+#include "ct/split.hpp"
 #include "properties/tiny.hpp"
 
 using namespace hocbs;
@@ -65,7 +65,8 @@ bool conflict_free(const Path& p, const Path& q) {
 }
 
 // Which children (bit i for child i) `path` of `agent` satisfies.
-unsigned satisfied_children(const Grid& grid, const Split& split, int agent, Cell goal, const Path& path) {
+unsigned satisfied_children(const Grid& grid, const Split& split, int agent, Cell goal,
+                            const Path& path) {
     unsigned mask = 0;
     for (std::size_t i = 0; i < split.children.size(); ++i) {
         ConstraintTable table(grid, goal);
@@ -79,13 +80,15 @@ unsigned satisfied_children(const Grid& grid, const Split& split, int agent, Cel
 struct SplitAudit {
     int checked = 0;  // splits enumerated
     std::map<std::string, int> rules;
-    int rectangles_below_cardinal = 0;  // rectangle splits audited whose class is semi- or non-cardinal
+    int rectangles_below_cardinal =
+        0;                // rectangle splits audited whose class is semi- or non-cardinal
     std::string failure;  // first problem found
     Stats stats;          // of the audited solve
 };
 
 // Solves `inst` with `variant` for at most `node_limit` nodes, checking each split.
-SplitAudit audit_splits(const Instance& inst, const std::string& variant, int node_limit, int max_checks) {
+SplitAudit audit_splits(const Instance& inst, const std::string& variant, int node_limit,
+                        int max_checks) {
     SplitAudit audit;
     Limits limits;
     limits.node_limit = node_limit;
@@ -106,7 +109,8 @@ SplitAudit audit_splits(const Instance& inst, const std::string& variant, int no
             ConstraintTable table(inst.grid, inst.goals[agent]);
             for (const CTNode* n = &node; n != nullptr; n = n->parent)
                 for (const Constraint& c : n->constraints)
-                    if (const std::optional<Constraint> mine = constraint_for(c, agent)) table.add(*mine);
+                    if (const std::optional<Constraint> mine = constraint_for(c, agent))
+                        table.add(*mine);
             std::erase_if(paths, [&](const Path& p) { return !path_satisfies(p, table); });
             return paths;
         };
@@ -131,8 +135,10 @@ SplitAudit audit_splits(const Instance& inst, const std::string& variant, int no
         }
         // Cover: group the paths by the children they satisfy.
         std::map<unsigned, std::vector<const Path*>> by_mask_a, by_mask_b;
-        for (const Path& p : *paths_a) by_mask_a[satisfied_children(inst.grid, split, a, inst.goals[a], p)].push_back(&p);
-        for (const Path& q : *paths_b) by_mask_b[satisfied_children(inst.grid, split, b, inst.goals[b], q)].push_back(&q);
+        for (const Path& p : *paths_a)
+            by_mask_a[satisfied_children(inst.grid, split, a, inst.goals[a], p)].push_back(&p);
+        for (const Path& q : *paths_b)
+            by_mask_b[satisfied_children(inst.grid, split, b, inst.goals[b], q)].push_back(&q);
         for (const auto& [ma, group_a] : by_mask_a) {
             for (const auto& [mb, group_b] : by_mask_b) {
                 if (ma & mb) continue;
@@ -147,8 +153,9 @@ SplitAudit audit_splits(const Instance& inst, const std::string& variant, int no
                             }
                             return s;
                         };
-                        audit.failure = where + "no child admits the conflict-free pair a" + std::to_string(a) +
-                                        " " + show(*p) + ", a" + std::to_string(b) + " " + show(*q);
+                        audit.failure = where + "no child admits the conflict-free pair a" +
+                                        std::to_string(a) + " " + show(*p) + ", a" +
+                                        std::to_string(b) + " " + show(*q);
                         return;
                     }
                 }
@@ -165,7 +172,8 @@ rc::Gen<test::TinyInstance> open_room() {
         const int w = *rc::gen::inRange(4, 6), h = *rc::gen::inRange(4, 6);
         std::vector<bool> blocked(static_cast<std::size_t>(w * h), false);
         const int walls = *rc::gen::inRange(0, 4);
-        for (int i = 0; i < walls; ++i) blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
+        for (int i = 0; i < walls; ++i)
+            blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
         Instance inst;
         inst.grid = Grid(w, h, blocked);
         const std::vector<Cell> free = inst.grid.free_cells();  // >= 16 - 3 cells
@@ -184,7 +192,10 @@ rc::Gen<test::TinyInstance> open_room() {
             for (Cell c : {inst.starts[0], inst.starts[1], inst.goals[0], inst.goals[1]})
                 blocked[static_cast<std::size_t>(c)] = false;
             inst.grid = Grid(w, h, blocked);
-            if (inst.goals[0] == inst.goals[1]) inst.goals[1] = inst.grid.cell(w - 1, h - 1) == inst.goals[0] ? inst.grid.cell(0, h - 1) : inst.grid.cell(w - 1, h - 1);
+            if (inst.goals[0] == inst.goals[1])
+                inst.goals[1] = inst.grid.cell(w - 1, h - 1) == inst.goals[0]
+                                    ? inst.grid.cell(0, h - 1)
+                                    : inst.grid.cell(w - 1, h - 1);
         }  // (an unreachable goal is reported infeasible: no splits)
         return test::TinyInstance{inst};
     });
@@ -200,7 +211,8 @@ rc::Gen<test::TinyInstance> pocket_room() {
         std::vector<bool> blocked(static_cast<std::size_t>(w * h), false);
         auto at = [w](int x, int y) { return static_cast<std::size_t>(y * w + x); };
         const int walls = *rc::gen::inRange(0, 4);
-        for (int i = 0; i < walls; ++i) blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
+        for (int i = 0; i < walls; ++i)
+            blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
         const int px = *rc::gen::inRange(1, 3), py = *rc::gen::inRange(1, 3);
         blocked[at(px - 1, py)] = blocked[at(px + 1, py)] = blocked[at(px, py - 1)] = true;
         blocked[at(px, py)] = blocked[at(px, py + 1)] = false;
@@ -209,7 +221,8 @@ rc::Gen<test::TinyInstance> pocket_room() {
         const int qx = std::clamp(px - py - 2 + qy + *rc::gen::inRange(-1, 2), px + 1, w - 1);
         const int gx0 = *rc::gen::inRange(px + 2, w), gy0 = *rc::gen::inRange(0, py + 1);
         const int gx1 = *rc::gen::inRange(px + 1, w), gy1 = *rc::gen::inRange(0, 2);
-        for (const auto& [x, y] : {std::pair{qx, qy}, {gx0, gy0}, {gx1, gy1}}) blocked[at(x, y)] = false;
+        for (const auto& [x, y] : {std::pair{qx, qy}, {gx0, gy0}, {gx1, gy1}})
+            blocked[at(x, y)] = false;
         Instance inst;
         inst.grid = Grid(w, h, blocked);
         inst.starts = {inst.grid.cell(px, py), inst.grid.cell(qx, qy)};
@@ -221,7 +234,8 @@ rc::Gen<test::TinyInstance> pocket_room() {
 
 }  // namespace
 
-TEST_CASE("properties: rectangle splits with an entrance after time 0 lose no solution (enumerated)") {
+TEST_CASE(
+    "properties: rectangle splits with an entrance after time 0 lose no solution (enumerated)") {
     for (const char* variant : {"ICBS+r", "ICBS+r!rect-late"}) {
         INFO(variant);
         rc::prop(std::string("late rectangles of ") + variant, [variant] {
@@ -252,7 +266,8 @@ TEST_CASE("properties: semi- and non-cardinal rectangle splits lose no solution 
             const int y2 = *rc::gen::inRange(y1, h), park = *rc::gen::inRange(1, y1 + 1);
             std::vector<bool> blocked(static_cast<std::size_t>(w * h), false);
             const int walls = *rc::gen::inRange(0, 2);
-            for (int i = 0; i < walls; ++i) blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
+            for (int i = 0; i < walls; ++i)
+                blocked[static_cast<std::size_t>(*rc::gen::inRange(0, w * h))] = true;
             Instance inst;
             inst.grid = Grid(w, h, blocked);
             const Grid& g = inst.grid;
@@ -264,7 +279,8 @@ TEST_CASE("properties: semi- and non-cardinal rectangle splits lose no solution 
             if (!usable) continue;
             const SplitAudit audit = audit_splits(inst, "ICBS+r", 60, 8);
             below_cardinal += audit.rectangles_below_cardinal;
-            RC_CLASSIFY(audit.rectangles_below_cardinal > 0, "semi- or non-cardinal rectangle audited");
+            RC_CLASSIFY(audit.rectangles_below_cardinal > 0,
+                        "semi- or non-cardinal rectangle audited");
             RC_ASSERT(audit.failure == "");
         }
     });
@@ -290,7 +306,8 @@ TEST_CASE("properties: every split made by the reasoning variants loses no solut
 TEST_CASE("explore: the unguarded rectangle split", "[.explore]") {
     rc::prop("unguarded", [] {
         const test::TinyInstance t = *rc::gen::oneOf(open_room(), pocket_room());
-        const SplitAudit audit = audit_splits(t.instance, "ICBS+r!unsafe:rectangle-unguarded", 60, 8);
+        const SplitAudit audit =
+            audit_splits(t.instance, "ICBS+r!unsafe:rectangle-unguarded", 60, 8);
         for (const auto& [rule, n] : audit.rules) RC_CLASSIFY(n > 0, rule);
         RC_ASSERT(audit.failure == "");
     });
@@ -302,7 +319,8 @@ TEST_CASE("explore: the unguarded rectangle split", "[.explore]") {
 TEST_CASE("properties have teeth: the split audit catches the unsafe head-on splits") {
     auto audit_property = [](std::string variant) {
         return [variant] {
-            const test::TinyInstance t = *rc::gen::oneOf(test::tiny_instance(3), test::corridor_with_pockets());
+            const test::TinyInstance t =
+                *rc::gen::oneOf(test::tiny_instance(3), test::corridor_with_pockets());
             RC_ASSERT(audit_splits(t.instance, variant, 60, 8).failure == "");
         };
     };

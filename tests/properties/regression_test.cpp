@@ -22,7 +22,8 @@ TEST_CASE("regressions: the kept counterexamples (instances/regression/)") {
     for (const nlohmann::json& c : manifest.at("cases")) {
         const std::string map = c.at("map");
         INFO(map);
-        const Instance inst = read_instance(dir + map, dir + c.at("scen").get<std::string>(), c.at("agents").get<int>());
+        const Instance inst = read_instance(dir + map, dir + c.at("scen").get<std::string>(),
+                                            c.at("agents").get<int>());
         const mapfv::OracleResult oracle = mapfv::solve_optimal(to_mapfv(inst));
         REQUIRE(oracle.status == mapfv::OracleStatus::optimal);
         CHECK(oracle.soc == c.at("optimum").get<long long>());

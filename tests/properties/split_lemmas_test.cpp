@@ -26,13 +26,19 @@ TEST_CASE("split lemmas: cbs_vertex and cbs_edge (plain CBS)") {
     CHECK(audit(cbs_edge_rule()).holds);
 }
 
-TEST_CASE("split lemmas: semi_head_on_edge (Lemma 1)") { CHECK(audit(semi_head_on_edge_rule()).holds); }
+TEST_CASE("split lemmas: semi_head_on_edge (Lemma 1)") {
+    CHECK(audit(semi_head_on_edge_rule()).holds);
+}
 
 TEST_CASE("split lemmas: head_on_edge (Lemma 2)") { CHECK(audit(head_on_edge_rule()).holds); }
 
-TEST_CASE("split lemmas: semi_head_on_vertex (Lemma 3)") { CHECK(audit(semi_head_on_vertex_rule()).holds); }
+TEST_CASE("split lemmas: semi_head_on_vertex (Lemma 3)") {
+    CHECK(audit(semi_head_on_vertex_rule()).holds);
+}
 
-TEST_CASE("split lemmas: head_on_vertex (Lemma 4, corrected)") { CHECK(audit(head_on_vertex_rule()).holds); }
+TEST_CASE("split lemmas: head_on_vertex (Lemma 4, corrected)") {
+    CHECK(audit(head_on_vertex_rule()).holds);
+}
 
 TEST_CASE("split lemmas: the unsafe reproductions are caught with a counterexample") {
     for (const SplitRule* rule : solver_split_rules()) {
@@ -99,11 +105,13 @@ TEST_CASE("split lemmas: the paper's transcription (instances/lemmas/paper.json)
 TEST_CASE("split lemmas: malformed rule files are rejected with the rule and constraint named") {
     const char* bad[][2] = {
         {R"({"rules": [{"name": "x", "conflict": "vertex", "children": [["<a_k, v, t>"]]}]})",
-         "r.json: rule 'x', child 1, constraint 1: unknown agent 'a_k' (expected a_i or a_j) in '<a_k, v, t>'"},
+         "r.json: rule 'x', child 1, constraint 1: unknown agent 'a_k' (expected a_i or a_j) in "
+         "'<a_k, v, t>'"},
         {R"({"rules": [{"name": "x", "conflict": "edge", "children": [["<a_i, v_pre, v, t>"]]}]})",
          "r.json: rule 'x', child 1, constraint 1: v_pre/v_post exist only for vertex conflicts"},
         {R"({"rules": [{"name": "x", "conflict": "vertex", "children": [["<a_i, v, t+2>"]]}]})",
-         "r.json: rule 'x', child 1, constraint 1: unknown time 't+2' (expected t or t+1) in '<a_i, v, t+2>'"},
+         "r.json: rule 'x', child 1, constraint 1: unknown time 't+2' (expected t or t+1) in "
+         "'<a_i, v, t+2>'"},
         {R"({"rules": [{"name": "x", "conflict": "swap", "children": [[]]}]})",
          "r.json: rule 'x': \"conflict\" must be \"vertex\" or \"edge\""},
         {R"({"rules": 3})", "r.json: expected an object with a \"rules\" array"},

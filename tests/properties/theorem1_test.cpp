@@ -6,9 +6,9 @@
 // cardinal conflict need not exist. The corrected statement (proofs/Theorem1.v,
 // theorem1_vertex_corrected) assumes the child's cost for a_i is l + 1, which always
 // holds when a_i has no constraints (theorem1_vertex_no_constraints).
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "ct/classification.hpp"
 #include "ct/search_context.hpp"
@@ -25,8 +25,8 @@ using Node = test::Root;
 // A root node of `inst` under `constraints`, classified with the head-on technique.
 std::unique_ptr<Node> make_node(const Instance& inst, const std::vector<Constraint>& constraints,
                                 HeadOnIdentification id) {
-    return test::classified_root(inst, id == HeadOnIdentification::kFull ? "ICBS+h!full-id" : "ICBS+h",
-                                 constraints);
+    return test::classified_root(
+        inst, id == HeadOnIdentification::kFull ? "ICBS+h!full-id" : "ICBS+h", constraints);
 }
 
 std::vector<Constraint> random_constraints(const Instance& inst) {
@@ -47,9 +47,11 @@ std::string check_theorem1(Node& n, const Conflict& c, bool& cost_rose_by_one) {
     SearchContext& ctx = *n.ctx;
     CTNode& parent = *n.node;
     const Instance& inst = ctx.instance();
-    const Cell v_pre = c.type == ConflictType::kVertex ? cell_at(parent.path(c.a1), c.t - 1) : kNoCell;
-    const Constraint first = c.type == ConflictType::kVertex ? Constraint::vertex(c.a1, c.u, c.t)
-                                                             : Constraint::edge(c.a1, c.u, c.v, c.t);
+    const Cell v_pre =
+        c.type == ConflictType::kVertex ? cell_at(parent.path(c.a1), c.t - 1) : kNoCell;
+    const Constraint first = c.type == ConflictType::kVertex
+                                 ? Constraint::vertex(c.a1, c.u, c.t)
+                                 : Constraint::edge(c.a1, c.u, c.v, c.t);
     CTNode child;
     child.parent = &parent;
     child.constraints = {first};
@@ -69,7 +71,8 @@ std::string check_theorem1(Node& n, const Conflict& c, bool& cost_rose_by_one) {
         find_conflicts(c.a1, child.path(c.a1), c.a2, child.path(c.a2));
     if (std::find(found.begin(), found.end(), predicted) == found.end())
         return "the predicted conflict is missing in the child";
-    if (classify_cardinality(predicted, ctx.mdd(child, c.a1), ctx.mdd(child, c.a2)) != ConflictClass::kCardinal)
+    if (classify_cardinality(predicted, ctx.mdd(child, c.a1), ctx.mdd(child, c.a2)) !=
+        ConflictClass::kCardinal)
         return "the predicted conflict is not cardinal";
     return "";
 }
@@ -79,7 +82,8 @@ std::string check_theorem1(Node& n, const Conflict& c, bool& cost_rose_by_one) {
 TEST_CASE("properties: Theorem 1 (corrected: when the child's cost for a_i is l+1)") {
     rc::prop("the predicted cardinal conflict appears", [] {
         const test::TinyInstance t = *test::any_tiny_instance();
-        const auto n = make_node(t.instance, random_constraints(t.instance), HeadOnIdentification::kFull);
+        const auto n =
+            make_node(t.instance, random_constraints(t.instance), HeadOnIdentification::kFull);
         const bool built = n != nullptr;
         RC_PRE(built);
         bool any = false;
@@ -107,7 +111,8 @@ TEST_CASE("properties: accelerated and full head-on identification agree on 4-ne
         RC_ASSERT(fast->node->conflicts.size() == full->node->conflicts.size());
         for (std::size_t i = 0; i < fast->node->conflicts.size(); ++i) {
             RC_ASSERT(fast->node->conflicts[i].cls == full->node->conflicts[i].cls);
-            RC_ASSERT(fast->node->conflicts[i].head_on_for_a1 == full->node->conflicts[i].head_on_for_a1);
+            RC_ASSERT(fast->node->conflicts[i].head_on_for_a1 ==
+                      full->node->conflicts[i].head_on_for_a1);
         }
         RC_TAG(fast->stats.head_on_skipped > 0 ? "acceleration used" : "acceleration not used");
     });
@@ -128,8 +133,9 @@ TEST_CASE("Theorem 1 as printed is false: the Coq counterexample GT") {
     REQUIRE(n);
     CHECK(n->node->path(0) == Path{A, B, C, D});
     CHECK(n->node->path(1) == Path{C, B, A});
-    const auto it = std::find_if(n->node->conflicts.begin(), n->node->conflicts.end(),
-                                 [&](const Conflict& c) { return c.type == ConflictType::kVertex && c.u == B && c.t == 1; });
+    const auto it = std::find_if(
+        n->node->conflicts.begin(), n->node->conflicts.end(),
+        [&](const Conflict& c) { return c.type == ConflictType::kVertex && c.u == B && c.t == 1; });
     REQUIRE(it != n->node->conflicts.end());
     CHECK(it->cls == ConflictClass::kHeadOn);
     Conflict c = *it;

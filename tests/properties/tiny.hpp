@@ -28,13 +28,14 @@ inline void showValue(const TinyInstance& t, std::ostream& os) {
     std::ostringstream map, scen;
     write_map(map, t.instance.grid);
     write_scen(scen, t.instance, "counterexample.map");
-    os << "\n--- counterexample.map ---\n" << map.str() << "--- counterexample.scen ---\n"
+    os << "\n--- counterexample.map ---\n"
+       << map.str() << "--- counterexample.scen ---\n"
        << scen.str();
 }
 
 // RapidCheck as the generators' source of choices (valid inside rc::gen::exec).
 class RcChoices final : public audit::Choices {
-public:
+  public:
     int in_range(int lo, int hi) override { return *rc::gen::inRange(lo, hi); }
     std::size_t index(std::size_t n) override { return *rc::gen::inRange<std::size_t>(0, n); }
     int either(int a, int b) override { return *rc::gen::element(a, b); }
@@ -80,8 +81,8 @@ bool property_fails(Property&& property, int max_cases, std::uint64_t seed) {
     params.maxSuccess = max_cases;
     params.maxSize = 100;
     params.disableShrinking = true;
-    const rc::detail::TestResult result =
-        rc::detail::checkTestable(std::forward<Property>(property), rc::detail::TestMetadata{}, params);
+    const rc::detail::TestResult result = rc::detail::checkTestable(
+        std::forward<Property>(property), rc::detail::TestMetadata{}, params);
     return result.template is<rc::detail::FailureResult>();
 }
 

@@ -1,9 +1,9 @@
 // Property 3: every single-step mutation of a valid plan that breaks it (a teleport,
 // an injected collision, a wrong start or goal) is rejected by the independent
 // validator with the right kind of violation.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "audit/validation.hpp"
 #include "cbs/search.hpp"
@@ -46,7 +46,8 @@ TEST_CASE("properties: the validator rejects every breaking single-step mutation
         const int time = *rc::gen::inRange<int>(1, static_cast<int>(horizon));
         std::vector<Cell> far, other_starts;
         for (Cell c : free) {
-            if (c != plan[a][time - 1] && !inst.grid.adjacent(c, plan[a][time - 1])) far.push_back(c);
+            if (c != plan[a][time - 1] && !inst.grid.adjacent(c, plan[a][time - 1]))
+                far.push_back(c);
             if (c != inst.starts[a]) other_starts.push_back(c);
         }
         // The mutations that apply here.

@@ -101,8 +101,9 @@ TEST_CASE("claims travel between the formats that carry them") {
     CHECK(lacam.find("soc=99\n") != std::string::npos);
     CHECK(lacam.find("map_file=corridor-pocket.map\n") != std::string::npos);
     CHECK(lacam.find("starts=(0,1),(6,1),\ngoals=(6,1),(0,1),\n") != std::string::npos);
-    const mapfv::Plan json = read_plan_text(convert_plan(lacam, "l", PlanFormat::lacam, PlanFormat::json, io),
-                                            "j", PlanFormat::json, io);
+    const mapfv::Plan json =
+        read_plan_text(convert_plan(lacam, "l", PlanFormat::lacam, PlanFormat::json, io), "j",
+                       PlanFormat::json, io);
     CHECK(json.soc == 99);
     CHECK(json.makespan == plan.makespan);
     CHECK(json.status == "solved");
@@ -139,16 +140,18 @@ TEST_CASE("conversions refuse what they cannot do, naming the file") {
                   read_plan_text("agents=2\nsolution=\n0:(0,1),(6,1),\n1:(1,1),(5,1\n", "r.txt",
                                  PlanFormat::automatic, io);
               }).rfind("r.txt:4: ", 0) == 0);
-        CHECK(input_error([&] { read_plan_text("hello\n", "x.txt", PlanFormat::automatic, io); })
-                  .rfind("x.txt:1: cannot tell the plan format", 0) == 0);
+        CHECK(input_error([&] {
+                  read_plan_text("hello\n", "x.txt", PlanFormat::automatic, io);
+              }).rfind("x.txt:1: cannot tell the plan format", 0) == 0);
         CHECK(input_error([&] { read_plan_text("", "e.txt", PlanFormat::automatic, io); }) ==
               "e.txt: the plan file is empty");
     }
     SECTION("a jump cannot be written as action strings") {
         mapfv::Plan plan;
         plan.paths = {{{0, 1}, {2, 1}}, {{6, 1}}};
-        CHECK(input_error([&] { write_plan_text(plan, PlanFormat::tracker, "p.json", io); })
-                  .rfind("p.json: cannot write the plan as tracker: ", 0) == 0);
+        CHECK(input_error([&] {
+                  write_plan_text(plan, PlanFormat::tracker, "p.json", io);
+              }).rfind("p.json: cannot write the plan as tracker: ", 0) == 0);
         CHECK(input_error([&] { write_plan_text(plan, PlanFormat::cbsh, "p.json", io); }).empty());
     }
     SECTION("a path that does not begin at its start cannot be written as action strings") {
@@ -162,8 +165,9 @@ TEST_CASE("conversions refuse what they cannot do, naming the file") {
         mapfv::Plan plan;
         plan.paths = {{}, {{6, 1}}};
         for (PlanFormat f : {PlanFormat::cbsh, PlanFormat::tracker, PlanFormat::lacam})
-            CHECK(input_error([&] { write_plan_text(plan, f, "p.json", io); })
-                      .rfind("p.json: cannot write the plan as " + name(f), 0) == 0);
+            CHECK(input_error([&] {
+                      write_plan_text(plan, f, "p.json", io);
+                  }).rfind("p.json: cannot write the plan as " + name(f), 0) == 0);
     }
 }
 

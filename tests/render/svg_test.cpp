@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -22,7 +22,8 @@ namespace {
 
 int count(const std::string& text, const std::string& what) {
     int n = 0;
-    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
     return n;
 }
 
@@ -63,7 +64,8 @@ Result solved(const Instance& inst) {
 }  // namespace
 
 TEST_CASE("a static SVG of a solved instance is well-formed XML with one path per agent") {
-    for (auto [name, k] : {std::pair{"corridor-pocket", 2}, {"warehouse-aisle", 0}, {"swap-2x3", 2}}) {
+    for (auto [name, k] :
+         {std::pair{"corridor-pocket", 2}, {"warehouse-aisle", 0}, {"swap-2x3", 2}}) {
         if (k == 0) k = count_scen_rows(hocbs::test::instance_path(std::string(name) + ".scen"));
         const Instance inst = hocbs::test::bundled(name, k);
         const Result r = solved(inst);
@@ -103,14 +105,16 @@ TEST_CASE("an animated SVG moves every agent and counts the time steps") {
     CHECK(count(svg, "repeatCount=\"indefinite\"") >= 2);
     // One counter text per time step 0..makespan, "t = 0 / M" first.
     for (int t = 0; t <= r.makespan; ++t)
-        CHECK(count(svg, ">t = " + std::to_string(t) + " / " + std::to_string(r.makespan) + "<") == 1);
+        CHECK(count(svg, ">t = " + std::to_string(t) + " / " + std::to_string(r.makespan) + "<") ==
+              1);
     // Self-contained: no script, no external reference.
     CHECK(svg.find("<script") == std::string::npos);
     CHECK(svg.find("href") == std::string::npos);
     // Each agent's keyframes run from keyTime 0 to 1 and its first value is its start.
     const auto motion_start = svg.find("<g id=\"agents\"");
     REQUIRE(motion_start != std::string::npos);
-    const std::string agents = svg.substr(motion_start, svg.find("</g>", motion_start) - motion_start);
+    const std::string agents =
+        svg.substr(motion_start, svg.find("</g>", motion_start) - motion_start);
     const auto times = attribute_values(agents, "keyTimes");
     const auto values = attribute_values(agents, "values");
     REQUIRE(times.size() == 2);
@@ -164,7 +168,8 @@ TEST_CASE("keyframes of an animation reproduce the cell of every agent at every 
                 x += u * (values[j + 1].x - values[j].x);
                 y += u * (values[j + 1].y - values[j].y);
             }
-            const Point expect = t < static_cast<int>(paths[a].size()) ? paths[a][t] : paths[a].back();
+            const Point expect =
+                t < static_cast<int>(paths[a].size()) ? paths[a][t] : paths[a].back();
             INFO("agent " << a << " t=" << t);
             CHECK(x == Approx(expect.x).margin(1e-4));
             CHECK(y == Approx(expect.y).margin(1e-4));
@@ -204,7 +209,8 @@ TEST_CASE("a conflict found by the validator is marked at its cell and time") {
         CHECK(svg.find("<g id=\"violations\"") != std::string::npos);
         CHECK(svg.find("x=\"2.9\" y=\"0.9\" width=\"1.2\"") != std::string::npos);
         CHECK(svg.find(">t=3</text>") != std::string::npos);
-        CHECK(svg.find("vertex conflict: agents 0 and 1 both at (3,1) at t=3") != std::string::npos);
+        CHECK(svg.find("vertex conflict: agents 0 and 1 both at (3,1) at t=3") !=
+              std::string::npos);
         // Animated: the mark flashes from t=2 to t=4 of the cycle of 6 + 2 steps.
         if (animate) CHECK(svg.find("keyTimes=\"0;0.25;0.5\"") != std::string::npos);
     }
@@ -243,16 +249,18 @@ TEST_CASE("obstacles are merged into rectangles") {
 }
 
 TEST_CASE("the obstacle rectangles cover exactly the blocked cells") {
-    const Instance inst = hocbs::test::make_instance(
-        {"@@..@", "@@.@@", "..@@.", "@@@@@", ".@.@."}, {{{2, 0}, {2, 1}}});
+    const Instance inst = hocbs::test::make_instance({"@@..@", "@@.@@", "..@@.", "@@@@@", ".@.@."},
+                                                     {{{2, 0}, {2, 1}}});
     const std::string svg = render_svg(inst, {}, {});
     std::vector<int> covered(25, 0);
     const auto begin = svg.find("<g id=\"obstacles\"");
     const std::string group = svg.substr(begin, svg.find("</g>", begin) - begin);
-    for (std::size_t at = group.find("<rect"); at != std::string::npos; at = group.find("<rect", at + 1)) {
+    for (std::size_t at = group.find("<rect"); at != std::string::npos;
+         at = group.find("<rect", at + 1)) {
         int x0 = 0, y0 = 0, w = 0, h = 0;
-        REQUIRE(std::sscanf(group.c_str() + at, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\"/>",
-                            &x0, &y0, &w, &h) == 4);
+        REQUIRE(std::sscanf(group.c_str() + at,
+                            "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\"/>", &x0, &y0, &w,
+                            &h) == 4);
         for (int y = y0; y < y0 + h; ++y)
             for (int x = x0; x < x0 + w; ++x) ++covered[y * 5 + x];
     }

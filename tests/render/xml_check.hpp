@@ -15,7 +15,7 @@ namespace hocbs::test {
 
 struct XmlCheck {
     bool ok = false;
-    std::string error;                   // where and why, when !ok
+    std::string error;                    // where and why, when !ok
     std::map<std::string, int> elements;  // element name -> count
     std::string root;
 };
@@ -120,7 +120,8 @@ inline XmlCheck check_xml(std::string_view s) {
             if (!attributes.insert(attribute).second)
                 return fail("duplicate attribute " + attribute + " in <" + name + ">");
             skip_space();
-            if (i >= s.size() || s[i] != '=') return fail("attribute " + attribute + " without '='");
+            if (i >= s.size() || s[i] != '=')
+                return fail("attribute " + attribute + " without '='");
             ++i;
             skip_space();
             if (i >= s.size() || (s[i] != '"' && s[i] != '\'')) return fail("unquoted attribute");

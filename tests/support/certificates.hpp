@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "audit/tiny_generators.hpp"
-#include "ct/proof_log.hpp"
 #include "cbs/search.hpp"
+#include "ct/proof_log.hpp"
 
 namespace hocbs::test {
 
@@ -37,29 +37,37 @@ inline Certified certified_solve(const Instance& inst, const std::string& varian
     limits.proof = &log;
     c.result = solve(inst, *config_from_name(variant), limits);
     if (c.result.proof_tree != ProofLog::kMainTree) return c;
-    if (c.result.status == SolveStatus::kOptimal) log.claim_optimal(c.result.soc, c.result.plan);
+    if (c.result.status == SolveStatus::kOptimal)
+        log.claim_optimal(c.result.soc, c.result.plan);
     else if (c.result.status == SolveStatus::kTimeout || c.result.status == SolveStatus::kNodeLimit)
         log.claim_lower_bound(c.result.lower_bound);
-    else return c;
+    else
+        return c;
     std::ostringstream out;
     log.write(out, "hocbs " + variant);
     c.certificate = out.str();
     return c;
 }
 
-inline mapfv::cert::CertifyResult check_certificate(const Certified& c, const std::string& certificate,
-                                                    std::size_t k) {
-    return mapfv::cert::certify(certificate, "certificate", c.map, "instance.map", c.scen, "instance.scen", k);
+inline mapfv::cert::CertifyResult check_certificate(const Certified& c,
+                                                    const std::string& certificate, std::size_t k) {
+    return mapfv::cert::certify(certificate, "certificate", c.map, "instance.map", c.scen,
+                                "instance.scen", k);
 }
 
 enum class Mutation { kConstraint, kDropChild, kSwapRule, kRaiseBound, kClaim };
 inline const char* to_string(Mutation m) {
     switch (m) {
-        case Mutation::kConstraint: return "constraint";
-        case Mutation::kDropChild: return "drop-child";
-        case Mutation::kSwapRule: return "swap-rule";
-        case Mutation::kRaiseBound: return "raise-bound";
-        case Mutation::kClaim: return "claim";
+        case Mutation::kConstraint:
+            return "constraint";
+        case Mutation::kDropChild:
+            return "drop-child";
+        case Mutation::kSwapRule:
+            return "swap-rule";
+        case Mutation::kRaiseBound:
+            return "raise-bound";
+        case Mutation::kClaim:
+            return "claim";
     }
     return "?";
 }
@@ -91,7 +99,10 @@ inline std::optional<std::string> mutate(const std::string& certificate, Mutatio
             // Shift a time by one (or the agent to another one of the tree's, when the
             // constraint has no time to shift below 0).
             const std::string k = c[0];
-            const std::size_t time_at = k == "length_max" || k == "length_min" ? 2 : k == "vertex" ? 3 : k == "range" ? 3 : 4;
+            const std::size_t time_at = k == "length_max" || k == "length_min" ? 2
+                                        : k == "vertex"                        ? 3
+                                        : k == "range"                         ? 3
+                                                                               : 4;
             long long t = c[time_at].get<long long>();
             c[time_at] = pick(2) == 0 || t == 0 ? t + 1 : t - 1;
             break;
@@ -123,9 +134,17 @@ inline std::optional<std::string> mutate(const std::string& certificate, Mutatio
         case Mutation::kSwapRule: {
             const auto split = nodes_with([](const json& r) { return r.contains("split"); });
             if (split.empty()) return std::nullopt;
-            static const char* rules[] = {"cbs_vertex",     "cbs_edge",      "semi_head_on_edge", "head_on_edge",
-                                          "semi_head_on_vertex", "head_on_vertex", "target",       "corridor",
-                                          "pseudo_corridor", "target_corridor", "rectangle"};
+            static const char* rules[] = {"cbs_vertex",
+                                          "cbs_edge",
+                                          "semi_head_on_edge",
+                                          "head_on_edge",
+                                          "semi_head_on_vertex",
+                                          "head_on_vertex",
+                                          "target",
+                                          "corridor",
+                                          "pseudo_corridor",
+                                          "target_corridor",
+                                          "rectangle"};
             json& rule = records[split[pick(split.size())]]["split"]["rule"];
             const std::string old = rule;
             std::string now = old;
@@ -147,7 +166,8 @@ inline std::optional<std::string> mutate(const std::string& certificate, Mutatio
             const long long changed = pick(2) == 0 || value == 0 ? value + 1 : value - 1;
             claim[optimal ? "soc" : "bound"] = changed;
             for (json& r : records)
-                if (r.contains("tree") && !r.contains("node") && r["tree"] == 0) r["claim"] = changed;
+                if (r.contains("tree") && !r.contains("node") && r["tree"] == 0)
+                    r["claim"] = changed;
             break;
         }
     }

@@ -73,7 +73,9 @@ struct Cert {
     Cert& recount() {
         std::size_t n = 0;
         for (const auto& l : lines)
-            if (l.find("{\"end\"") == std::string::npos && l.find("\"format\"") == std::string::npos) ++n;
+            if (l.find("{\"end\"") == std::string::npos &&
+                l.find("\"format\"") == std::string::npos)
+                ++n;
         for (auto& l : lines)
             if (l.find("{\"end\"") == 0) l = "{\"end\": {\"records\": " + std::to_string(n) + "}}";
         return *this;
@@ -91,20 +93,24 @@ inline Cert load(const std::string& file, Inst inst) {
 /// records, then the end record with their count.
 inline Cert written(Inst inst, const std::string& claim, std::vector<std::string> records) {
     Cert c{inst, {}};
-    c.lines.push_back("{\"format\": \"hocbs-certificate\", \"version\": 1, \"solver\": \"test\", \"instance\": {\"map\": "
-                      "{\"file\": \"" + inst.name + ".map\", \"sha256\": \"" + mapfv::cert::sha256_hex(inst.map()) +
-                      "\"}, \"scen\": {\"file\": \"" + inst.name + ".scen\", \"sha256\": \"" +
-                      mapfv::cert::sha256_hex(inst.scen()) + "\"}, \"k\": " + std::to_string(inst.k) +
-                      ", \"blocked\": \"@OTW\"}, \"claim\": " + claim + "}");
+    c.lines.push_back(
+        "{\"format\": \"hocbs-certificate\", \"version\": 1, \"solver\": \"test\", \"instance\": "
+        "{\"map\": "
+        "{\"file\": \"" +
+        inst.name + ".map\", \"sha256\": \"" + mapfv::cert::sha256_hex(inst.map()) +
+        "\"}, \"scen\": {\"file\": \"" + inst.name + ".scen\", \"sha256\": \"" +
+        mapfv::cert::sha256_hex(inst.scen()) + "\"}, \"k\": " + std::to_string(inst.k) +
+        ", \"blocked\": \"@OTW\"}, \"claim\": " + claim + "}");
     for (auto& r : records) c.lines.push_back(std::move(r));
     c.lines.push_back("{\"end\": {\"records\": 0}}");
     c.recount();
     return c;
 }
 
-inline mapfv::cert::CertifyResult run(const Cert& c, const mapfv::cert::CertifyOptions& options = {}) {
-    return mapfv::cert::certify(c.text(), "cert.jsonl", c.inst.map(), c.inst.name + ".map", c.inst.scen(),
-                                c.inst.name + ".scen", c.inst.k, options);
+inline mapfv::cert::CertifyResult run(const Cert& c,
+                                      const mapfv::cert::CertifyOptions& options = {}) {
+    return mapfv::cert::certify(c.text(), "cert.jsonl", c.inst.map(), c.inst.name + ".map",
+                                c.inst.scen(), c.inst.name + ".scen", c.inst.k, options);
 }
 
 /// The checker's one-line summary ("verified: ...", "rejected: ...").

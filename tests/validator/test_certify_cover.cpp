@@ -23,7 +23,8 @@ std::int64_t brute(int n, const std::vector<WeightedEdge>& edges) {
         if (sum >= best) return;
         if (v == n) {
             for (const auto& e : edges)
-                if (x[static_cast<std::size_t>(e.a)] + x[static_cast<std::size_t>(e.b)] < e.w) return;
+                if (x[static_cast<std::size_t>(e.a)] + x[static_cast<std::size_t>(e.b)] < e.w)
+                    return;
             best = sum;
             return;
         }
@@ -39,7 +40,8 @@ std::int64_t brute(int n, const std::vector<WeightedEdge>& edges) {
 // A greedy matching, heaviest edges first (ties in the given order or reversed).
 std::int64_t greedy_matching(int n, std::vector<WeightedEdge> edges, bool reversed) {
     if (reversed) std::reverse(edges.begin(), edges.end());
-    std::stable_sort(edges.begin(), edges.end(), [](const WeightedEdge& a, const WeightedEdge& b) { return a.w > b.w; });
+    std::stable_sort(edges.begin(), edges.end(),
+                     [](const WeightedEdge& a, const WeightedEdge& b) { return a.w > b.w; });
     std::vector<char> used(static_cast<std::size_t>(n), 0);
     std::int64_t total = 0;
     for (const auto& e : edges)
@@ -90,7 +92,8 @@ TEST_CASE("certify cover: the LP bound on larger graphs", "[certify][cover]") {
         std::vector<WeightedEdge> edges;
         for (int a = 0; a < n; ++a)
             for (int b = a + 1; b < n; ++b)
-                if (rng() % 5 == 0) edges.push_back({a, b, 1 + static_cast<std::int64_t>(rng() % 3)});
+                if (rng() % 5 == 0)
+                    edges.push_back({a, b, 1 + static_cast<std::int64_t>(rng() % 3)});
         const std::int64_t lp = lp_cover_bound(n, edges);
         const CoverResult bounded = min_weighted_vertex_cover(n, edges, 2000);
         CHECK(bounded.value >= lp);
@@ -107,9 +110,12 @@ TEST_CASE("certify cover: the LP bound on larger graphs", "[certify][cover]") {
 
 TEST_CASE("certify cover: components, parallel edges, large weights", "[certify][cover]") {
     CHECK(min_weighted_vertex_cover(4, {}, 10).value == 0);
-    CHECK(min_weighted_vertex_cover(4, {{0, 1, 2}, {1, 0, 3}}, 100).value == 3);        // largest parallel weight
-    CHECK(min_weighted_vertex_cover(6, {{0, 1, 1}, {2, 3, 1}, {4, 5, 1}}, 100).value == 3);  // three components
-    CHECK(min_weighted_vertex_cover(3, {{0, 1, 1}, {1, 2, 1}, {0, 2, 1}}, 100).value == 2);  // triangle
+    CHECK(min_weighted_vertex_cover(4, {{0, 1, 2}, {1, 0, 3}}, 100).value ==
+          3);  // largest parallel weight
+    CHECK(min_weighted_vertex_cover(6, {{0, 1, 1}, {2, 3, 1}, {4, 5, 1}}, 100).value ==
+          3);  // three components
+    CHECK(min_weighted_vertex_cover(3, {{0, 1, 1}, {1, 2, 1}, {0, 2, 1}}, 100).value ==
+          2);  // triangle
     CHECK(min_weighted_vertex_cover(4, {{0, 1, 1}, {0, 2, 1}, {0, 3, 1}}, 100).value == 1);  // star
     // A weight far above the node limit: the bound is still exact on one edge.
     const CoverResult big = min_weighted_vertex_cover(2, {{0, 1, 1'000'000}}, 1000);

@@ -32,7 +32,8 @@ std::vector<std::vector<int>> exact_walks(const Grid& g, int start, int goal, st
             return;
         }
         const Cell x = g.cell(static_cast<std::size_t>(walk.back()));
-        for (Cell y : {x, Cell{x.x + 1, x.y}, Cell{x.x - 1, x.y}, Cell{x.x, x.y + 1}, Cell{x.x, x.y - 1}}) {
+        for (Cell y :
+             {x, Cell{x.x + 1, x.y}, Cell{x.x - 1, x.y}, Cell{x.x, x.y + 1}, Cell{x.x, x.y - 1}}) {
             if (!g.passable(y)) continue;
             walk.push_back(idx(g, y));
             rec();
@@ -45,10 +46,14 @@ std::vector<std::vector<int>> exact_walks(const Grid& g, int start, int goal, st
 
 bool conflict_free(const std::vector<int>& a, const std::vector<int>& b) {
     const std::size_t end = std::max(a.size(), b.size());
-    auto at = [](const std::vector<int>& p, std::size_t t) { return t < p.size() ? p[t] : p.back(); };
+    auto at = [](const std::vector<int>& p, std::size_t t) {
+        return t < p.size() ? p[t] : p.back();
+    };
     for (std::size_t t = 0; t < end; ++t) {
         if (at(a, t) == at(b, t)) return false;
-        if (t > 0 && at(a, t) == at(b, t - 1) && at(b, t) == at(a, t - 1) && at(a, t) != at(a, t - 1)) return false;
+        if (t > 0 && at(a, t) == at(b, t - 1) && at(b, t) == at(a, t - 1) &&
+            at(a, t) != at(a, t - 1))
+            return false;
     }
     return true;
 }
@@ -62,7 +67,8 @@ TEST_CASE("certify mdd: the pair test against enumerated exact-cost paths", "[ce
     int dependent = 0, independent = 0;
     for (int iter = 0; iter < 1500; ++iter) {
         const int w = 2 + static_cast<int>(rng() % 2), h = 2 + static_cast<int>(rng() % 2);
-        std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+        std::vector<std::string> rows(static_cast<std::size_t>(h),
+                                      std::string(static_cast<std::size_t>(w), '.'));
         if (rng() % 2) rows[rng() % rows.size()][rng() % static_cast<unsigned>(w)] = '@';
         const Grid g = Grid::from_rows(rows);
         std::vector<Cell> free;
@@ -80,9 +86,15 @@ TEST_CASE("certify mdd: the pair test against enumerated exact-cost paths", "[ce
                 const Cell c = free[rng() % free.size()];
                 const std::int64_t t = static_cast<std::int64_t>(rng() % 5);
                 switch (rng() % 3) {
-                    case 0: cs[a].push_back(vertex(a, c, t)); break;
-                    case 1: cs[a].push_back(range(a, c, t, t + 1)); break;
-                    default: cs[a].push_back(edge(a, c, c, t + 1)); break;
+                    case 0:
+                        cs[a].push_back(vertex(a, c, t));
+                        break;
+                    case 1:
+                        cs[a].push_back(range(a, c, t, t + 1));
+                        break;
+                    default:
+                        cs[a].push_back(edge(a, c, c, t + 1));
+                        break;
                 }
             }
             if (with_min) cs[a].push_back(length_min(a, static_cast<std::int64_t>(rng() % 4)));
@@ -95,8 +107,10 @@ TEST_CASE("certify mdd: the pair test against enumerated exact-cost paths", "[ce
             const auto dist = bfs_distances(g, idx(g, gl[a]));
             budget.begin("test");
             cost[a] = optimal_cost(g, table, idx(g, s[a]), idx(g, gl[a]), dist, budget, ws).cost;
-            if (cost[a] == kInfinite || cost[a] > 6) ok = false;
-            else mdd[a] = build_mdd(g, table, idx(g, s[a]), idx(g, gl[a]), cost[a], dist, budget);
+            if (cost[a] == kInfinite || cost[a] > 6)
+                ok = false;
+            else
+                mdd[a] = build_mdd(g, table, idx(g, s[a]), idx(g, gl[a]), cost[a], dist, budget);
         }
         if (!ok) continue;
         const auto pa = exact_walks(g, idx(g, s[0]), idx(g, gl[0]), cost[0], cs[0]);
@@ -108,7 +122,8 @@ TEST_CASE("certify mdd: the pair test against enumerated exact-cost paths", "[ce
             for (const auto& q : pb) exists = exists || conflict_free(p, q);
         budget.begin("test");
         const bool mdd_says = conflict_free_pair_exists(mdd[0], mdd[1], budget);
-        INFO(write_map(g) << "costs " << cost[0] << ", " << cost[1] << (with_min ? " (length_min)" : ""));
+        INFO(write_map(g) << "costs " << cost[0] << ", " << cost[1]
+                          << (with_min ? " (length_min)" : ""));
         REQUIRE(mdd_says == exists);
         (mdd_says ? independent : dependent)++;
     }
@@ -125,7 +140,8 @@ TEST_CASE("certify mdd: a 2x3 swap is dependent at the optimal costs", "[certify
     auto mdd_for = [&](Cell s, Cell goal, std::int64_t c) {
         const ConstraintTable table(g, idx(g, goal), std::vector<Constraint>{});
         budget.begin("test");
-        return build_mdd(g, table, idx(g, s), idx(g, goal), c, bfs_distances(g, idx(g, goal)), budget);
+        return build_mdd(g, table, idx(g, s), idx(g, goal), c, bfs_distances(g, idx(g, goal)),
+                         budget);
     };
     const Mdd a = mdd_for({0, 0}, {2, 0}, 2), b = mdd_for({2, 0}, {0, 0}, 2);
     CHECK(a.size() == 3);

@@ -24,32 +24,39 @@ namespace {
 
 bool forbids_state(const Constraint& c, Cell x, std::int64_t t) {
     switch (c.kind) {
-        case ConstraintKind::vertex: return c.first == x && c.t == t;
-        case ConstraintKind::range: return c.first == x && t >= c.t && (c.t_end == kForever || t <= c.t_end);
+        case ConstraintKind::vertex:
+            return c.first == x && c.t == t;
+        case ConstraintKind::range:
+            return c.first == x && t >= c.t && (c.t_end == kForever || t <= c.t_end);
         case ConstraintKind::barrier: {
             // The cell d steps from `second` toward `first` at time t - d.
             const int n = std::abs(c.first.x - c.second.x) + std::abs(c.first.y - c.second.y);
             for (int d = 0; d <= n; ++d) {
-                const Cell z{c.second.x + d * ((c.first.x > c.second.x) - (c.first.x < c.second.x)),
-                             c.second.y + d * ((c.first.y > c.second.y) - (c.first.y < c.second.y))};
+                const Cell z{
+                    c.second.x + d * ((c.first.x > c.second.x) - (c.first.x < c.second.x)),
+                    c.second.y + d * ((c.first.y > c.second.y) - (c.first.y < c.second.y))};
                 if (z == x && c.t - d == t) return true;
             }
             return false;
         }
-        default: return false;
+        default:
+            return false;
     }
 }
 bool forbids_move(const Constraint& c, Cell from, Cell to, std::int64_t t) {
-    return c.kind == ConstraintKind::edge && t >= 1 && c.t == t && c.first == from && c.second == to;
+    return c.kind == ConstraintKind::edge && t >= 1 && c.t == t && c.first == from &&
+           c.second == to;
 }
 std::int64_t last_time(const std::vector<Constraint>& cs) {
     std::int64_t T = 0;
-    for (const Constraint& c : cs) T = std::max(T, c.t_end == kForever || c.kind != ConstraintKind::range ? c.t : c.t_end);
+    for (const Constraint& c : cs)
+        T = std::max(T, c.t_end == kForever || c.kind != ConstraintKind::range ? c.t : c.t_end);
     return T;
 }
 std::vector<Cell> moves(const Grid& g, Cell x) {
     std::vector<Cell> out;
-    for (Cell y : {x, Cell{x.x + 1, x.y}, Cell{x.x - 1, x.y}, Cell{x.x, x.y + 1}, Cell{x.x, x.y - 1}})
+    for (Cell y :
+         {x, Cell{x.x + 1, x.y}, Cell{x.x - 1, x.y}, Cell{x.x, x.y + 1}, Cell{x.x, x.y - 1}})
         if (g.passable(y)) out.push_back(y);
     return out;
 }
@@ -69,7 +76,8 @@ std::int64_t brute_cost(const Grid& g, Cell start, Cell goal, const std::vector<
     };
     // Staying at the goal after H: only ranges to forever matter there.
     for (const Constraint& c : cs)
-        if (c.kind == ConstraintKind::range && c.t_end == kForever && c.first == goal) return kInfinite;
+        if (c.kind == ConstraintKind::range && c.t_end == kForever && c.first == goal)
+            return kInfinite;
     std::set<std::pair<Cell, std::int64_t>> cur;  // (cell, last arrival or -1)
     if (!state_ok(start, 0)) return kInfinite;
     cur.insert({start, start == goal ? 0 : -1});
@@ -96,8 +104,8 @@ std::int64_t brute_cost(const Grid& g, Cell start, Cell goal, const std::vector<
     return best;
 }
 
-std::int64_t brute_arrival(const Grid& g, Cell start, Cell goal, Cell target, std::optional<Cell> skip,
-                           const std::vector<Constraint>& cs) {
+std::int64_t brute_arrival(const Grid& g, Cell start, Cell goal, Cell target,
+                           std::optional<Cell> skip, const std::vector<Constraint>& cs) {
     const std::int64_t H = last_time(cs) + static_cast<std::int64_t>(g.size()) + 3;
     std::int64_t lmax = kForever;
     for (const Constraint& c : cs)
@@ -135,7 +143,8 @@ struct Case {
 
 Case random_case(std::mt19937& rng) {
     const int w = 2 + static_cast<int>(rng() % 4), h = 1 + static_cast<int>(rng() % 4);
-    std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+    std::vector<std::string> rows(static_cast<std::size_t>(h),
+                                  std::string(static_cast<std::size_t>(w), '.'));
     for (auto& r : rows)
         for (char& ch : r)
             if (rng() % 6 == 0) ch = '@';
@@ -156,7 +165,9 @@ Case random_case(std::mt19937& rng) {
         switch (rng() % 10) {
             case 0:
             case 1:
-            case 2: c.cs.push_back(vertex(0, rng() % 3 == 0 ? c.goal : any(), time())); break;
+            case 2:
+                c.cs.push_back(vertex(0, rng() % 3 == 0 ? c.goal : any(), time()));
+                break;
             case 3: {
                 const Cell u = any();
                 const auto nb = moves(c.grid, u);
@@ -166,21 +177,30 @@ Case random_case(std::mt19937& rng) {
             case 4:
             case 5: {
                 const std::int64_t t1 = time();
-                const std::int64_t t2 = rng() % 4 == 0 ? kForever : t1 + static_cast<std::int64_t>(rng() % 4) - 1;
+                const std::int64_t t2 =
+                    rng() % 4 == 0 ? kForever : t1 + static_cast<std::int64_t>(rng() % 4) - 1;
                 c.cs.push_back(range(0, any(), t1, t2));
                 break;
             }
             case 6: {
                 const Cell u = any();
                 Cell v = u;
-                if (rng() % 2) v.x = static_cast<int>(rng() % static_cast<unsigned>(w));
-                else v.y = static_cast<int>(rng() % static_cast<unsigned>(h));
+                if (rng() % 2)
+                    v.x = static_cast<int>(rng() % static_cast<unsigned>(w));
+                else
+                    v.y = static_cast<int>(rng() % static_cast<unsigned>(h));
                 c.cs.push_back(barrier(0, u, v, time()));
                 break;
             }
-            case 7: c.cs.push_back(length_max(0, time() + 1)); break;
-            case 8: c.cs.push_back(length_min(0, time())); break;
-            default: c.cs.push_back(vertex(0, c.start, time())); break;
+            case 7:
+                c.cs.push_back(length_max(0, time() + 1));
+                break;
+            case 8:
+                c.cs.push_back(length_min(0, time()));
+                break;
+            default:
+                c.cs.push_back(vertex(0, c.start, time()));
+                break;
         }
     }
     return c;
@@ -200,9 +220,11 @@ TEST_CASE("certify search: optimal cost equals brute force on random cases", "[c
         const ConstraintTable table(c.grid, idx(c.grid, c.goal), c.cs);
         const auto dist = bfs_distances(c.grid, idx(c.grid, c.goal));
         budget.begin("test");
-        const CostResult r = optimal_cost(c.grid, table, idx(c.grid, c.start), idx(c.grid, c.goal), dist, budget, ws);
+        const CostResult r = optimal_cost(c.grid, table, idx(c.grid, c.start), idx(c.grid, c.goal),
+                                          dist, budget, ws);
         const std::int64_t want = brute_cost(c.grid, c.start, c.goal, c.cs);
-        std::string ctx = "start " + to_string(c.start) + " goal " + to_string(c.goal) + "\n" + write_map(c.grid);
+        std::string ctx =
+            "start " + to_string(c.start) + " goal " + to_string(c.goal) + "\n" + write_map(c.grid);
         for (const auto& k : c.cs) ctx += to_string(k) + "\n";
         INFO(ctx);
         REQUIRE(r.cost == want);
@@ -222,13 +244,15 @@ TEST_CASE("certify search: optimal cost equals brute force on random cases", "[c
             REQUIRE(std::abs(a.x - b.x) + std::abs(a.y - b.y) <= 1);
             REQUIRE(c.grid.passable(b));
         }
-        for (const Constraint& k : c.cs) REQUIRE_FALSE(violates(c.grid, r.path, idx(c.grid, c.goal), k));
+        for (const Constraint& k : c.cs)
+            REQUIRE_FALSE(violates(c.grid, r.path, idx(c.grid, c.goal), k));
     }
     CHECK(finite > 1000);
     CHECK(infinite > 100);
 }
 
-TEST_CASE("certify search: earliest arrival equals brute force on random cases", "[certify][search]") {
+TEST_CASE("certify search: earliest arrival equals brute force on random cases",
+          "[certify][search]") {
     std::mt19937 rng(77);
     SearchWorkspace ws;
     WorkBudget budget(1'000'000'000, 10'000'000);
@@ -248,11 +272,14 @@ TEST_CASE("certify search: earliest arrival equals brute force on random cases",
         const ConstraintTable table(c.grid, idx(c.grid, c.goal), c.cs);
         const auto dist = bfs_distances(c.grid, idx(c.grid, target));
         budget.begin("test");
-        const std::int64_t got = earliest_arrival(c.grid, table, idx(c.grid, c.start), idx(c.grid, c.goal),
-                                                  idx(c.grid, target), skip ? idx(c.grid, *skip) : -1, dist, budget, ws);
+        const std::int64_t got =
+            earliest_arrival(c.grid, table, idx(c.grid, c.start), idx(c.grid, c.goal),
+                             idx(c.grid, target), skip ? idx(c.grid, *skip) : -1, dist, budget, ws);
         const std::int64_t want = brute_arrival(c.grid, c.start, c.goal, target, skip, c.cs);
-        std::string ctx = "start " + to_string(c.start) + " goal " + to_string(c.goal) + " target " + to_string(target) +
-                          (skip ? " skip " + to_string(*skip) : std::string()) + "\n" + write_map(c.grid);
+        std::string ctx = "start " + to_string(c.start) + " goal " + to_string(c.goal) +
+                          " target " + to_string(target) +
+                          (skip ? " skip " + to_string(*skip) : std::string()) + "\n" +
+                          write_map(c.grid);
         for (const auto& k : c.cs) ctx += to_string(k) + "\n";
         INFO(ctx);
         REQUIRE(got == want);
@@ -262,7 +289,8 @@ TEST_CASE("certify search: earliest arrival equals brute force on random cases",
     CHECK(infinite > 100);
 }
 
-TEST_CASE("certify search: earliest arrival with skipped moves on larger grids", "[certify][search]") {
+TEST_CASE("certify search: earliest arrival with skipped moves on larger grids",
+          "[certify][search]") {
     // Where merged states matter: grids up to 6x5, a skipped move into the target,
     // vertex constraints early and ranges to forever (the heuristic is inexact, so a
     // cell can be reached late first; proofs/README.md's finding).
@@ -272,7 +300,8 @@ TEST_CASE("certify search: earliest arrival with skipped moves on larger grids",
     int finite = 0;
     for (int iter = 0; iter < 6000; ++iter) {
         const int w = 4 + static_cast<int>(rng() % 3), h = 3 + static_cast<int>(rng() % 3);
-        std::vector<std::string> rows(static_cast<std::size_t>(h), std::string(static_cast<std::size_t>(w), '.'));
+        std::vector<std::string> rows(static_cast<std::size_t>(h),
+                                      std::string(static_cast<std::size_t>(w), '.'));
         for (auto& r : rows)
             for (char& ch : r)
                 if (rng() % 4 == 0) ch = '@';
@@ -285,16 +314,21 @@ TEST_CASE("certify search: earliest arrival with skipped moves on larger grids",
         auto any = [&] { return free[rng() % free.size()]; };
         const Cell start = any(), goal = any(), target = any();
         const auto nb = moves(g, target);
-        const std::optional<Cell> skip = nb.size() > 1 ? std::optional<Cell>(nb[1 + rng() % (nb.size() - 1)]) : std::nullopt;
+        const std::optional<Cell> skip =
+            nb.size() > 1 ? std::optional<Cell>(nb[1 + rng() % (nb.size() - 1)]) : std::nullopt;
         std::vector<Constraint> cs;
-        for (int i = static_cast<int>(rng() % 4); i > 0; --i) cs.push_back(vertex(0, any(), static_cast<std::int64_t>(rng() % 4)));
-        for (int i = static_cast<int>(rng() % 3); i > 0; --i) cs.push_back(range(0, any(), static_cast<std::int64_t>(rng() % 6), kForever));
+        for (int i = static_cast<int>(rng() % 4); i > 0; --i)
+            cs.push_back(vertex(0, any(), static_cast<std::int64_t>(rng() % 4)));
+        for (int i = static_cast<int>(rng() % 3); i > 0; --i)
+            cs.push_back(range(0, any(), static_cast<std::int64_t>(rng() % 6), kForever));
         const ConstraintTable table(g, idx(g, goal), cs);
         budget.begin("test");
-        const std::int64_t got = earliest_arrival(g, table, idx(g, start), idx(g, goal), idx(g, target),
-                                                  skip ? idx(g, *skip) : -1, bfs_distances(g, idx(g, target)), budget, ws);
+        const std::int64_t got = earliest_arrival(g, table, idx(g, start), idx(g, goal),
+                                                  idx(g, target), skip ? idx(g, *skip) : -1,
+                                                  bfs_distances(g, idx(g, target)), budget, ws);
         std::string ctx = "start " + to_string(start) + " target " + to_string(target) +
-                          (skip ? " skip " + to_string(*skip) : std::string()) + "\n" + write_map(g);
+                          (skip ? " skip " + to_string(*skip) : std::string()) + "\n" +
+                          write_map(g);
         for (const auto& k : cs) ctx += to_string(k) + "\n";
         INFO(ctx);
         REQUIRE(got == brute_arrival(g, start, goal, target, skip, cs));
@@ -303,7 +337,8 @@ TEST_CASE("certify search: earliest arrival with skipped moves on larger grids",
     CHECK(finite > 2000);
 }
 
-TEST_CASE("certify search: the earliest_arrival finding of proofs/README.md (7, not 9)", "[certify][search]") {
+TEST_CASE("certify search: the earliest_arrival finding of proofs/README.md (7, not 9)",
+          "[certify][search]") {
     // 5 x 3, start S = (0,1), target T = (4,0), never (3,0) -> T, vertex((0,2), 0).
     const Grid g = Grid::from_rows({".....", ".@.@.", "....."});
     const std::vector<Constraint> cs{vertex(0, {0, 2}, 0)};
@@ -317,17 +352,20 @@ TEST_CASE("certify search: the earliest_arrival finding of proofs/README.md (7, 
     CHECK(brute_arrival(g, start, {0, 0}, target, Cell{3, 0}, cs) == 7);
 }
 
-TEST_CASE("certify search: length constraints, ranges to forever and the static phase", "[certify][search]") {
+TEST_CASE("certify search: length constraints, ranges to forever and the static phase",
+          "[certify][search]") {
     const Grid g = Grid::from_rows({"....."});
     SearchWorkspace ws;
     WorkBudget budget(1'000'000, 1'000'000);
     auto cost = [&](Cell s, Cell goal, const std::vector<Constraint>& cs) {
         const ConstraintTable table(g, idx(g, goal), cs);
         budget.begin("test");
-        return optimal_cost(g, table, idx(g, s), idx(g, goal), bfs_distances(g, idx(g, goal)), budget, ws).cost;
+        return optimal_cost(g, table, idx(g, s), idx(g, goal), bfs_distances(g, idx(g, goal)),
+                            budget, ws)
+            .cost;
     };
     CHECK(cost({0, 0}, {4, 0}, {}) == 4);
-    CHECK(cost({0, 0}, {4, 0}, {length_min(0, 6)}) == 7);      // cost > 6
+    CHECK(cost({0, 0}, {4, 0}, {length_min(0, 6)}) == 7);  // cost > 6
     CHECK(cost({0, 0}, {4, 0}, {length_max(0, 3)}) == kInfinite);
     CHECK(cost({0, 0}, {4, 0}, {length_max(0, 4)}) == 4);
     CHECK(cost({2, 0}, {2, 0}, {}) == 0);
@@ -335,11 +373,14 @@ TEST_CASE("certify search: length constraints, ranges to forever and the static 
     CHECK(cost({2, 0}, {2, 0}, {vertex(0, {2, 0}, 5)}) == 6);  // at the goal after 5
     CHECK(cost({0, 0}, {4, 0}, {range(0, {4, 0}, 0, 9)}) == 10);
     CHECK(cost({0, 0}, {4, 0}, {range(0, {4, 0}, 7, kForever)}) == kInfinite);
-    CHECK(cost({0, 0}, {4, 0}, {range(0, {2, 0}, 3, kForever)}) == 4);  // passes (2,0) at 2, before it closes
-    CHECK(cost({0, 0}, {4, 0}, {range(0, {2, 0}, 2, kForever)}) == kInfinite);  // the only way, closed for good
+    CHECK(cost({0, 0}, {4, 0}, {range(0, {2, 0}, 3, kForever)}) ==
+          4);  // passes (2,0) at 2, before it closes
+    CHECK(cost({0, 0}, {4, 0}, {range(0, {2, 0}, 2, kForever)}) ==
+          kInfinite);  // the only way, closed for good
     CHECK(cost({0, 0}, {4, 0}, {range(0, {2, 0}, 1, 5)}) == 8);
     CHECK(cost({0, 0}, {4, 0}, {edge(0, {4, 0}, {4, 0}, 9)}) == 9);  // no wait at the goal into 9
-    CHECK(cost({0, 0}, {4, 0}, {barrier(0, {0, 0}, {4, 0}, 4)}) == kInfinite);  // the agent's own schedule, all of it
+    CHECK(cost({0, 0}, {4, 0}, {barrier(0, {0, 0}, {4, 0}, 4)}) ==
+          kInfinite);  // the agent's own schedule, all of it
     CHECK(cost({0, 0}, {4, 0}, {vertex(0, {0, 0}, 0)}) == kInfinite);  // not even at the start
     // A large constrained time far away does not make the search long.
     CHECK(cost({0, 0}, {4, 0}, {vertex(0, {0, 0}, 900'000)}) == 4);
@@ -351,8 +392,9 @@ TEST_CASE("certify search: the work budget stops an absurd search", "[certify][s
     WorkBudget budget(1'000'000'000, 10'000);
     const ConstraintTable table(g, idx(g, {3, 2}), std::vector<Constraint>{length_min(0, 900'000)});
     budget.begin("the cost search of agent 0");
-    CHECK_THROWS_WITH(optimal_cost(g, table, 0, idx(g, {3, 2}), bfs_distances(g, idx(g, {3, 2})), budget, ws),
-                      Catch::Contains("the cost search of agent 0 needs more than 10000 work units"));
+    CHECK_THROWS_WITH(
+        optimal_cost(g, table, 0, idx(g, {3, 2}), bfs_distances(g, idx(g, {3, 2})), budget, ws),
+        Catch::Contains("the cost search of agent 0 needs more than 10000 work units"));
 }
 
 TEST_CASE("certify constraints: text form, barrier cells, violates", "[certify][constraint]") {

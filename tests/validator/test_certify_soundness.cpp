@@ -35,36 +35,42 @@ std::string certificate(const World& w, const std::vector<TreeNode>& nodes, std:
     const std::size_t k = w.inst.num_agents();
     std::string agents;
     for (std::size_t a = 0; a < k; ++a) agents += (a ? ", " : "") + std::to_string(a);
-    std::string t = "{\"format\": \"hocbs-certificate\", \"version\": 1, \"instance\": {\"map\": {\"file\": \"m.map\", "
-                    "\"sha256\": \"" + cert::sha256_hex(w.map_text) + "\"}, \"scen\": {\"file\": \"m.scen\", \"sha256\": \"" +
-                    cert::sha256_hex(w.scen_text) + "\"}, \"k\": " + std::to_string(k) +
-                    ", \"blocked\": \"@OTW\"}, \"claim\": {\"kind\": \"lower_bound\", \"bound\": " + std::to_string(claim) + "}}\n";
+    std::string t =
+        "{\"format\": \"hocbs-certificate\", \"version\": 1, \"instance\": {\"map\": {\"file\": "
+        "\"m.map\", "
+        "\"sha256\": \"" +
+        cert::sha256_hex(w.map_text) + "\"}, \"scen\": {\"file\": \"m.scen\", \"sha256\": \"" +
+        cert::sha256_hex(w.scen_text) + "\"}, \"k\": " + std::to_string(k) +
+        ", \"blocked\": \"@OTW\"}, \"claim\": {\"kind\": \"lower_bound\", \"bound\": " +
+        std::to_string(claim) + "}}\n";
     t += "{\"tree\": 0, \"agents\": [" + agents + "], \"claim\": " + std::to_string(claim) + "}\n";
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         const TreeNode& n = nodes[i];
         std::string add;
         for (std::size_t j = 0; j < n.add.size(); ++j) add += (j ? ", " : "") + n.add[j];
         t += "{\"node\": " + std::to_string(i) + ", \"tree\": 0, \"parent\": " +
-             (n.parent < 0 ? std::string("null") : std::to_string(n.parent)) + ", \"add\": [" + add + "]" +
-             (n.split.empty() ? std::string() : ", \"split\": " + n.split) + "}\n";
+             (n.parent < 0 ? std::string("null") : std::to_string(n.parent)) + ", \"add\": [" +
+             add + "]" + (n.split.empty() ? std::string() : ", \"split\": " + n.split) + "}\n";
     }
     return t + "{\"end\": {\"records\": " + std::to_string(nodes.size() + 1) + "}}\n";
 }
 
 cert::CertifyResult check(const World& w, const std::vector<TreeNode>& nodes, std::int64_t claim) {
-    return cert::certify(certificate(w, nodes, claim), "c.jsonl", w.map_text, "m.map", w.scen_text, "m.scen",
-                         w.inst.num_agents());
+    return cert::certify(certificate(w, nodes, claim), "c.jsonl", w.map_text, "m.map", w.scen_text,
+                         "m.scen", w.inst.num_agents());
 }
 
 World random_world(std::mt19937& rng) {
     while (true) {
         const int width = 2 + static_cast<int>(rng() % 4), height = 1 + static_cast<int>(rng() % 3);
-        std::vector<std::string> rows(static_cast<std::size_t>(height), std::string(static_cast<std::size_t>(width), '.'));
+        std::vector<std::string> rows(static_cast<std::size_t>(height),
+                                      std::string(static_cast<std::size_t>(width), '.'));
         for (auto& r : rows)
             for (char& c : r)
                 if (rng() % 4 == 0) c = '@';
         World w;
-        w.map_text = "type octile\nheight " + std::to_string(height) + "\nwidth " + std::to_string(width) + "\nmap\n";
+        w.map_text = "type octile\nheight " + std::to_string(height) + "\nwidth " +
+                     std::to_string(width) + "\nmap\n";
         for (const auto& r : rows) w.map_text += r + "\n";
         const Grid g = parse_map(w.map_text, "m.map");
         for (int y = 0; y < height; ++y)
@@ -77,8 +83,9 @@ World random_world(std::mt19937& rng) {
         std::shuffle(gl.begin(), gl.end(), rng);
         w.scen_text = "version 1\n";
         for (std::size_t a = 0; a < k; ++a)
-            w.scen_text += "0\tm.map\t" + std::to_string(width) + "\t" + std::to_string(height) + "\t" + std::to_string(s[a].x) +
-                           "\t" + std::to_string(s[a].y) + "\t" + std::to_string(gl[a].x) + "\t" + std::to_string(gl[a].y) + "\t0\n";
+            w.scen_text += "0\tm.map\t" + std::to_string(width) + "\t" + std::to_string(height) +
+                           "\t" + std::to_string(s[a].x) + "\t" + std::to_string(s[a].y) + "\t" +
+                           std::to_string(gl[a].x) + "\t" + std::to_string(gl[a].y) + "\t0\n";
         w.inst = parse_scen(w.scen_text, "m.scen", g, k);
         return w;
     }
@@ -90,8 +97,10 @@ std::vector<Cell> random_chain(std::mt19937& rng, const World& w, std::size_t le
     while (ch.size() < len) {
         const Cell c = ch.back();
         std::vector<Cell> next;
-        for (Cell n : {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}})
-            if (w.inst.grid.passable(n) && std::find(ch.begin(), ch.end(), n) == ch.end()) next.push_back(n);
+        for (Cell n :
+             {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}})
+            if (w.inst.grid.passable(n) && std::find(ch.begin(), ch.end(), n) == ch.end())
+                next.push_back(n);
         if (next.empty()) break;
         ch.push_back(next[rng() % next.size()]);
     }
@@ -106,7 +115,8 @@ std::string chain_text(const std::vector<Cell>& ch) {
 
 // Tries to split frontier node n with a random rule; on success the tree has the
 // split and its children (pushed to the limits the checker accepts).
-bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, int n, int& rule_used) {
+bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, int n,
+               int& rule_used) {
     const int k = static_cast<int>(w.inst.num_agents());
     const int ai = static_cast<int>(rng() % static_cast<unsigned>(k));
     int aj = static_cast<int>(rng() % static_cast<unsigned>(k - 1));
@@ -115,7 +125,9 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
     auto any = [&] { return w.free[rng() % w.free.size()]; };
     const std::int64_t t = static_cast<std::int64_t>(rng() % 6);
     const std::string T = std::to_string(t), T1 = std::to_string(t + 1);
-    auto V = [](const std::string& a, Cell x, const std::string& tt) { return "[\"vertex\", " + a + ", " + cell(x) + ", " + tt + "]"; };
+    auto V = [](const std::string& a, Cell x, const std::string& tt) {
+        return "[\"vertex\", " + a + ", " + cell(x) + ", " + tt + "]";
+    };
     auto E = [](const std::string& a, Cell x, Cell y, const std::string& tt) {
         return "[\"edge\", " + a + ", " + cell(x) + ", " + cell(y) + ", " + tt + "]";
     };
@@ -127,29 +139,36 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
     const std::string pair = "\"ai\": " + A + ", \"aj\": " + B;
     switch (rule) {
         case 0:
-            split = "{\"rule\": \"cbs_vertex\", \"binding\": {" + pair + ", \"v\": " + cell(v) + ", \"t\": " + T + "}";
+            split = "{\"rule\": \"cbs_vertex\", \"binding\": {" + pair + ", \"v\": " + cell(v) +
+                    ", \"t\": " + T + "}";
             sets = {{V(A, v, T)}, {V(B, v, T)}};
             break;
         case 1:
-            split = "{\"rule\": \"cbs_edge\", \"binding\": {" + pair + ", \"u\": " + cell(u) + ", \"v\": " + cell(v) + ", \"t\": " + T + "}";
+            split = "{\"rule\": \"cbs_edge\", \"binding\": {" + pair + ", \"u\": " + cell(u) +
+                    ", \"v\": " + cell(v) + ", \"t\": " + T + "}";
             sets = {{E(A, u, v, T)}, {E(B, v, u, T)}};
             break;
         case 2:
-            split = "{\"rule\": \"semi_head_on_edge\", \"binding\": {" + pair + ", \"u\": " + cell(u) + ", \"v\": " + cell(v) + ", \"t\": " + T + "}";
+            split = "{\"rule\": \"semi_head_on_edge\", \"binding\": {" + pair +
+                    ", \"u\": " + cell(u) + ", \"v\": " + cell(v) + ", \"t\": " + T + "}";
             sets = {{E(A, u, v, T), V(A, u, T)}, {E(B, v, u, T)}};
             break;
         case 3:
-            split = "{\"rule\": \"head_on_edge\", \"binding\": {" + pair + ", \"u\": " + cell(u) + ", \"v\": " + cell(v) + ", \"t\": " + T + "}";
+            split = "{\"rule\": \"head_on_edge\", \"binding\": {" + pair + ", \"u\": " + cell(u) +
+                    ", \"v\": " + cell(v) + ", \"t\": " + T + "}";
             sets = {{E(A, u, v, T), E(A, u, v, T1)}, {E(B, v, u, T), E(B, v, u, T1)}};
             break;
         case 4:
-            split = "{\"rule\": \"semi_head_on_vertex\", \"binding\": {" + pair + ", \"v\": " + cell(v) + ", \"t\": " + T +
-                    ", \"v_pre\": " + cell(vp) + "}";
-            sets = {{V(A, v, T), E(A, vp, v, T1)}, {V(A, v, T), E(B, v, vp, T1), V(B, v, T1)}, {V(B, v, T)}};
+            split = "{\"rule\": \"semi_head_on_vertex\", \"binding\": {" + pair +
+                    ", \"v\": " + cell(v) + ", \"t\": " + T + ", \"v_pre\": " + cell(vp) + "}";
+            sets = {{V(A, v, T), E(A, vp, v, T1)},
+                    {V(A, v, T), E(B, v, vp, T1), V(B, v, T1)},
+                    {V(B, v, T)}};
             break;
         case 5:
-            split = "{\"rule\": \"head_on_vertex\", \"binding\": {" + pair + ", \"v\": " + cell(v) + ", \"t\": " + T +
-                    ", \"v_pre\": " + cell(vp) + ", \"v_post\": " + cell(vq) + "}";
+            split = "{\"rule\": \"head_on_vertex\", \"binding\": {" + pair + ", \"v\": " + cell(v) +
+                    ", \"t\": " + T + ", \"v_pre\": " + cell(vp) + ", \"v_post\": " + cell(vq) +
+                    "}";
             sets = {{V(A, v, T), E(A, vp, v, T1)},
                     {V(A, v, T), E(B, v, vp, T1), V(B, v, T1)},
                     {V(B, v, T), E(B, vq, v, T1)},
@@ -157,15 +176,17 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
             break;
         case 6:
             split = "{\"rule\": \"target\", \"binding\": {" + pair + ", \"t\": " + T + "}";
-            sets = {{"[\"length_min\", " + B + ", " + T + "]"}, {"[\"length_max\", " + B + ", " + T + "]"}};
+            sets = {{"[\"length_min\", " + B + ", " + T + "]"},
+                    {"[\"length_max\", " + B + ", " + T + "]"}};
             break;
         case 7:
         case 8: {
             const bool pseudo = rule == 8;
             const auto ch = random_chain(rng, w, pseudo ? 2 : 3 + rng() % 3);
             if (ch.size() < (pseudo ? 2u : 3u)) return false;
-            split = std::string("{\"rule\": \"") + (pseudo ? "pseudo_corridor" : "corridor") + "\", \"binding\": {\"a1\": " + A +
-                    ", \"a2\": " + B + ", \"chain\": " + chain_text(ch) + "}";
+            split = std::string("{\"rule\": \"") + (pseudo ? "pseudo_corridor" : "corridor") +
+                    "\", \"binding\": {\"a1\": " + A + ", \"a2\": " + B +
+                    ", \"chain\": " + chain_text(ch) + "}";
             sets = {{"R1"}, {"R2"}};
             sets[0][0] = "[\"range\", " + A + ", " + cell(ch.back()) + ", 0, @]";
             sets[1][0] = "[\"range\", " + B + ", " + cell(ch.front()) + ", 0, @]";
@@ -183,8 +204,9 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
             if (ah < 0) return false;
             int ap = static_cast<int>(rng() % static_cast<unsigned>(k - 1));
             if (ap >= ah) ++ap;
-            split = "{\"rule\": \"target_corridor\", \"binding\": {\"ap\": " + std::to_string(ap) + ", \"ah\": " + std::to_string(ah) +
-                    ", \"chain\": " + chain_text(ch) + ", \"j\": " + std::to_string(j) + "}";
+            split = "{\"rule\": \"target_corridor\", \"binding\": {\"ap\": " + std::to_string(ap) +
+                    ", \"ah\": " + std::to_string(ah) + ", \"chain\": " + chain_text(ch) +
+                    ", \"j\": " + std::to_string(j) + "}";
             sets = {{"[\"range\", " + std::to_string(ap) + ", " + cell(ch.back()) + ", 0, @]"},
                     {"[\"length_min\", " + std::to_string(ah) + ", #]"}};
             break;
@@ -192,26 +214,33 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
         default: {
             const int sx = rng() % 2 ? 1 : -1, sy = rng() % 2 ? 1 : -1;
             const int W = w.inst.grid.width(), H = w.inst.grid.height();
-            int xa = static_cast<int>(rng() % static_cast<unsigned>(W)), xb = static_cast<int>(rng() % static_cast<unsigned>(W));
-            int ya = static_cast<int>(rng() % static_cast<unsigned>(H)), yb = static_cast<int>(rng() % static_cast<unsigned>(H));
+            int xa = static_cast<int>(rng() % static_cast<unsigned>(W)),
+                xb = static_cast<int>(rng() % static_cast<unsigned>(W));
+            int ya = static_cast<int>(rng() % static_cast<unsigned>(H)),
+                yb = static_cast<int>(rng() % static_cast<unsigned>(H));
             // Normalised coordinates of map cells are (sx x, sy y).
             int x0 = std::min(sx * xa, sx * xb), x1 = std::max(sx * xa, sx * xb);
             int y0 = std::min(sy * ya, sy * yb), y1 = std::max(sy * ya, sy * yb);
             const int c = -(x0 + y0) + static_cast<int>(rng() % 3) - 1;
             const int bt = c + x1 + y1;
             auto nrm = [&](int x, int y) { return Cell{sx * x, sy * y}; };
-            split = "{\"rule\": \"rectangle\", \"binding\": {\"h\": " + A + ", \"w\": " + B + ", \"sx\": " + std::to_string(sx) +
-                    ", \"sy\": " + std::to_string(sy) + ", \"c\": " + std::to_string(c) + ", \"x0\": " + std::to_string(x0) +
-                    ", \"x1\": " + std::to_string(x1) + ", \"y0\": " + std::to_string(y0) + ", \"y1\": " + std::to_string(y1) + "}";
-            sets = {{"[\"barrier\", " + A + ", " + cell(nrm(x1, y0)) + ", " + cell(nrm(x1, y1)) + ", " + std::to_string(bt) + "]"},
-                    {"[\"barrier\", " + B + ", " + cell(nrm(x0, y1)) + ", " + cell(nrm(x1, y1)) + ", " + std::to_string(bt) + "]"}};
+            split = "{\"rule\": \"rectangle\", \"binding\": {\"h\": " + A + ", \"w\": " + B +
+                    ", \"sx\": " + std::to_string(sx) + ", \"sy\": " + std::to_string(sy) +
+                    ", \"c\": " + std::to_string(c) + ", \"x0\": " + std::to_string(x0) +
+                    ", \"x1\": " + std::to_string(x1) + ", \"y0\": " + std::to_string(y0) +
+                    ", \"y1\": " + std::to_string(y1) + "}";
+            sets = {{"[\"barrier\", " + A + ", " + cell(nrm(x1, y0)) + ", " + cell(nrm(x1, y1)) +
+                     ", " + std::to_string(bt) + "]"},
+                    {"[\"barrier\", " + B + ", " + cell(nrm(x0, y1)) + ", " + cell(nrm(x1, y1)) +
+                     ", " + std::to_string(bt) + "]"}};
             if (bt < 0) return false;
             break;
         }
     }
     const std::size_t first = nodes.size();
     std::string children;
-    for (std::size_t i = 0; i < sets.size(); ++i) children += (i ? ", " : "") + std::to_string(first + i);
+    for (std::size_t i = 0; i < sets.size(); ++i)
+        children += (i ? ", " : "") + std::to_string(first + i);
     nodes[static_cast<std::size_t>(n)].split = split + ", \"children\": [" + children + "]}";
     for (const auto& s : sets) nodes.push_back({n, s, ""});
     auto accepted = [&] { return check(w, nodes, 0).verified(); };
@@ -238,7 +267,8 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
                     if (auto p = d.find('#'); p != std::string::npos) d.replace(p, 1, "0");
                 }
                 ok = accepted();
-                for (std::size_t j = i + 1; j < nodes.size(); ++j) nodes[j].add[0] = saved[j - i - 1];
+                for (std::size_t j = i + 1; j < nodes.size(); ++j)
+                    nodes[j].add[0] = saved[j - i - 1];
                 if (ok) break;
             }
             if (!ok) {
@@ -257,7 +287,8 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
 
 }  // namespace
 
-TEST_CASE("certify soundness: random trees of accepted splits never prove more than the optimum", "[certify][soundness]") {
+TEST_CASE("certify soundness: random trees of accepted splits never prove more than the optimum",
+          "[certify][soundness]") {
     std::mt19937 rng(31337);
     int checked = 0, feasible = 0;
     std::vector<int> used(11, 0);

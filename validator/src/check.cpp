@@ -89,10 +89,14 @@ class Checker {
         check_ends();
         costs();
         // A full report skips the rest, which may hold more violations.
-        if (!full()) scan();
-        else report_.truncated = true;
-        if (!full()) claims();
-        else report_.truncated = true;
+        if (!full())
+            scan();
+        else
+            report_.truncated = true;
+        if (!full())
+            claims();
+        else
+            report_.truncated = true;
         if (!report_.valid()) tracker_convention_note();
     }
 

@@ -59,7 +59,8 @@ std::size_t total_cells(const std::vector<SymbolCount>& counts) {
 std::string describe(const std::vector<SymbolCount>& counts) {
     std::string out;
     for (const SymbolCount& c : counts)
-        out += (out.empty() ? "" : ", ") + std::to_string(c.cells) + " '" + std::string(1, c.symbol) + "'";
+        out += (out.empty() ? "" : ", ") + std::to_string(c.cells) + " '" +
+               std::string(1, c.symbol) + "'";
     return out;
 }
 

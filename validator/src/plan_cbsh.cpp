@@ -31,7 +31,8 @@ Plan parse_cbsh_plan(std::string_view text, const std::string& file) {
         if (!fresh)
             throw InputError(file, line.number,
                              "a second path for agent " + std::to_string(a) +
-                                 " (the first is on line " + std::to_string(it->second.first) + ")");
+                                 " (the first is on line " + std::to_string(it->second.first) +
+                                 ")");
         Path& path = it->second.second;
         while (!r.at_end()) {
             auto [row, col] = r.tuple();

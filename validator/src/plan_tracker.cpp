@@ -13,7 +13,7 @@ constexpr std::size_t kMaxActions = 10'000'000;  // per agent, after expansion
 // All agents together: a few bytes per line ("9999999w") must not allocate without
 // bound (found by fuzzing, fuzz/regressions/plan_tracker).
 constexpr std::size_t kMaxTotalActions = 100'000'000;
-}
+}  // namespace
 
 std::string expand_tracker_actions(std::string_view actions, const std::string& file,
                                    std::size_t line) {

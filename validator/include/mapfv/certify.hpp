@@ -48,9 +48,10 @@ struct Flaw {
 
 struct CertifyStats {
     std::uint64_t trees = 0, nodes = 0, frontier = 0;
-    std::uint64_t cost_searches = 0;     ///< optimal-cost searches run
-    std::uint64_t memo_hits = 0;         ///< costs found in the memo of (agent, constraints)
-    std::uint64_t witness_reuses = 0;    ///< costs kept because the old path obeys the new constraints
+    std::uint64_t cost_searches = 0;  ///< optimal-cost searches run
+    std::uint64_t memo_hits = 0;      ///< costs found in the memo of (agent, constraints)
+    std::uint64_t witness_reuses =
+        0;  ///< costs kept because the old path obeys the new constraints
     std::uint64_t arrival_searches = 0;  ///< earliest-arrival searches
     std::uint64_t bfs = 0;               ///< BFS distance arrays computed
     std::uint64_t mdds = 0, pair_tests = 0, pair_memo_hits = 0;
@@ -62,10 +63,11 @@ enum class Verdict { verified, rejected };
 
 struct CertifyResult {
     Verdict verdict = Verdict::rejected;
-    bool optimal = false;       ///< the claim: optimal (SOC = value) or lower bound (SOC >= value)
-    std::int64_t value = 0;     ///< the claimed N or L
-    std::optional<std::int64_t> bound;  ///< the main tree's verified bound (nullopt: infinite or not reached)
-    Flaw flaw;                  ///< when rejected
+    bool optimal = false;    ///< the claim: optimal (SOC = value) or lower bound (SOC >= value)
+    std::int64_t value = 0;  ///< the claimed N or L
+    std::optional<std::int64_t>
+        bound;  ///< the main tree's verified bound (nullopt: infinite or not reached)
+    Flaw flaw;  ///< when rejected
     CertifyStats stats;
 
     bool verified() const noexcept { return verdict == Verdict::verified; }

@@ -11,12 +11,18 @@ namespace mapfv::cert {
 
 std::string to_string(ConstraintKind kind) {
     switch (kind) {
-        case ConstraintKind::vertex: return "vertex";
-        case ConstraintKind::edge: return "edge";
-        case ConstraintKind::range: return "range";
-        case ConstraintKind::barrier: return "barrier";
-        case ConstraintKind::length_max: return "length_max";
-        case ConstraintKind::length_min: return "length_min";
+        case ConstraintKind::vertex:
+            return "vertex";
+        case ConstraintKind::edge:
+            return "edge";
+        case ConstraintKind::range:
+            return "range";
+        case ConstraintKind::barrier:
+            return "barrier";
+        case ConstraintKind::length_max:
+            return "length_max";
+        case ConstraintKind::length_min:
+            return "length_min";
     }
     return "?";
 }
@@ -42,14 +48,18 @@ Constraint length_min(int agent, std::int64_t t) {
 
 namespace {
 
-std::string cell_text(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
+std::string cell_text(Cell c) {
+    return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]";
+}
 
 }  // namespace
 
 std::string to_string(const Constraint& c) {
     std::string s = "[\"" + to_string(c.kind) + "\", " + std::to_string(c.agent) + ", ";
     switch (c.kind) {
-        case ConstraintKind::vertex: s += cell_text(c.first) + ", " + std::to_string(c.t); break;
+        case ConstraintKind::vertex:
+            s += cell_text(c.first) + ", " + std::to_string(c.t);
+            break;
         case ConstraintKind::edge:
         case ConstraintKind::barrier:
             s += cell_text(c.first) + ", " + cell_text(c.second) + ", " + std::to_string(c.t);
@@ -59,7 +69,9 @@ std::string to_string(const Constraint& c) {
                  (c.t_end == kForever ? std::string("null") : std::to_string(c.t_end));
             break;
         case ConstraintKind::length_max:
-        case ConstraintKind::length_min: s += std::to_string(c.t); break;
+        case ConstraintKind::length_min:
+            s += std::to_string(c.t);
+            break;
     }
     return s + "]";
 }
@@ -107,7 +119,8 @@ std::size_t slot_hash(int cell) noexcept {
 
 }  // namespace
 
-ConstraintTable::ConstraintTable(const Grid& grid, int goal, std::span<const Constraint> constraints)
+ConstraintTable::ConstraintTable(const Grid& grid, int goal,
+                                 std::span<const Constraint> constraints)
     : goal_(goal), num_constraints_(constraints.size()) {
     struct Fact {
         int cell;
@@ -119,7 +132,8 @@ ConstraintTable::ConstraintTable(const Grid& grid, int goal, std::span<const Con
     };
     std::vector<Fact> facts;
     std::vector<EdgeFact> edge_facts;
-    std::int64_t wait_at_goal = 0;  // the latest t of an edge constraint forbidding a wait at the goal
+    std::int64_t wait_at_goal =
+        0;  // the latest t of an edge constraint forbidding a wait at the goal
     auto note_time = [&](std::int64_t t) { last_time_ = std::max(last_time_, t); };
     for (const Constraint& c : constraints) {
         switch (c.kind) {
@@ -161,7 +175,9 @@ ConstraintTable::ConstraintTable(const Grid& grid, int goal, std::span<const Con
         }
     }
     std::sort(facts.begin(), facts.end(), [](const Fact& a, const Fact& b) {
-        return a.cell != b.cell ? a.cell < b.cell : a.from != b.from ? a.from < b.from : a.to < b.to;
+        return a.cell != b.cell   ? a.cell < b.cell
+               : a.from != b.from ? a.from < b.from
+                                  : a.to < b.to;
     });
     std::sort(edge_facts.begin(), edge_facts.end(), [](const EdgeFact& a, const EdgeFact& b) {
         return a.to != b.to ? a.to < b.to : a.from != b.from ? a.from < b.from : a.t < b.t;
@@ -223,7 +239,8 @@ bool ConstraintTable::allowed(int cell, std::int64_t t) const noexcept {
     // Intervals are sorted by start and disjoint: the last one starting at or before t.
     const Interval* b = intervals_.data() + s->intervals_begin;
     const Interval* e = intervals_.data() + s->intervals_end;
-    const Interval* it = std::upper_bound(b, e, t, [](std::int64_t v, const Interval& i) { return v < i.from; });
+    const Interval* it =
+        std::upper_bound(b, e, t, [](std::int64_t v, const Interval& i) { return v < i.from; });
     if (it == b) return true;
     --it;
     return !(it->to == kForever || t <= it->to);
@@ -247,7 +264,9 @@ bool ConstraintTable::blocked_for_good(int cell) const noexcept {
 
 bool violates(const Grid& grid, std::span<const int> path, int goal, const Constraint& c) {
     const auto n = static_cast<std::int64_t>(path.size());
-    auto at = [&](std::int64_t t) { return t < n ? path[static_cast<std::size_t>(t)] : path.back(); };
+    auto at = [&](std::int64_t t) {
+        return t < n ? path[static_cast<std::size_t>(t)] : path.back();
+    };
     std::int64_t cost = n - 1;
     while (cost > 0 && path[static_cast<std::size_t>(cost - 1)] == goal) --cost;
     switch (c.kind) {
@@ -270,8 +289,10 @@ bool violates(const Grid& grid, std::span<const int> path, int goal, const Const
             for (const TimedCell& tc : barrier_cells(c))
                 if (at(tc.t) == static_cast<int>(grid.index(tc.cell))) return true;
             return false;
-        case ConstraintKind::length_max: return cost > c.t;
-        case ConstraintKind::length_min: return cost <= c.t;
+        case ConstraintKind::length_max:
+            return cost > c.t;
+        case ConstraintKind::length_min:
+            return cost <= c.t;
     }
     return false;
 }

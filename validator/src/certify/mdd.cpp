@@ -14,10 +14,11 @@ std::size_t Mdd::size() const noexcept {
     return n;
 }
 
-Mdd build_mdd(const Grid& grid, const ConstraintTable& table, int start, int goal, std::int64_t cost,
-              std::span<const int> to_goal, WorkBudget& budget) {
+Mdd build_mdd(const Grid& grid, const ConstraintTable& table, int start, int goal,
+              std::int64_t cost, std::span<const int> to_goal, WorkBudget& budget) {
     Mdd mdd;
-    const std::int64_t c0 = std::max({table.earliest_stay(), table.length_min() + 1, std::int64_t{0}});
+    const std::int64_t c0 =
+        std::max({table.earliest_stay(), table.length_min() + 1, std::int64_t{0}});
     if (cost < 0 || table.earliest_stay() == kInfinite || cost < c0 || cost > table.length_max())
         return mdd;
     const int w = grid.width(), h = grid.height();
@@ -67,8 +68,8 @@ Mdd build_mdd(const Grid& grid, const ConstraintTable& table, int start, int goa
             const std::size_t before = succ.size();
             // Successors in ascending cell order (after is sorted).
             const int cx = x % w, cy = x / w;
-            int cand[5] = {x, cx + 1 < w ? x + 1 : -1, cx > 0 ? x - 1 : -1,
-                           cy + 1 < h ? x + w : -1, cy > 0 ? x - w : -1};
+            int cand[5] = {x, cx + 1 < w ? x + 1 : -1, cx > 0 ? x - 1 : -1, cy + 1 < h ? x + w : -1,
+                           cy > 0 ? x - w : -1};
             std::sort(std::begin(cand), std::end(cand));
             for (int y : cand) {
                 if (y < 0) continue;
@@ -105,7 +106,8 @@ struct Walker {
         return t >= m.cost ? m.goal : m.layers[static_cast<std::size_t>(t)][i];
     }
     // Successor indices of state i at t (in layer t + 1).
-    std::span<const std::uint32_t> next(std::int64_t t, std::uint32_t i, std::uint32_t& stay) const {
+    std::span<const std::uint32_t> next(std::int64_t t, std::uint32_t i,
+                                        std::uint32_t& stay) const {
         if (t >= m.cost) {
             stay = 0;
             return {&stay, 1};
@@ -134,8 +136,8 @@ bool conflict_free_pair_exists(const Mdd& a, const Mdd& b, WorkBudget& budget) {
                 const int ya = wa.cell(t + 1, na);
                 for (std::uint32_t nb : wb.next(t, ib, stay_b)) {
                     const int yb = wb.cell(t + 1, nb);
-                    if (ya == yb) continue;                               // vertex conflict
-                    if (ya == xb && yb == xa && ya != xa) continue;       // swap
+                    if (ya == yb) continue;                          // vertex conflict
+                    if (ya == xb && yb == xa && ya != xa) continue;  // swap
                     nxt.push_back((std::uint64_t{na} << 32) | nb);
                 }
             }

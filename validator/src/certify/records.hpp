@@ -90,8 +90,8 @@ struct TreeRecord {
     std::vector<int> agents;  ///< ascending
     std::int64_t claim = 0;
     std::size_t line = 0;
-    int root = -1;                    ///< node index
-    std::vector<int> uses;            ///< tree indices its nodes' `h` refer to (first use first)
+    int root = -1;          ///< node index
+    std::vector<int> uses;  ///< tree indices its nodes' `h` refer to (first use first)
 };
 
 struct Header {
@@ -99,9 +99,9 @@ struct Header {
     std::string map_file, map_sha256, scen_file, scen_sha256;
     std::int64_t k = 0;
     std::string blocked;
-    bool optimal = false;        ///< claim kind: optimal (soc + plan) or lower_bound
-    std::int64_t claim = 0;      ///< N or L
-    Plan plan;                   ///< for an optimal claim
+    bool optimal = false;    ///< claim kind: optimal (soc + plan) or lower_bound
+    std::int64_t claim = 0;  ///< N or L
+    Plan plan;               ///< for an optimal claim
 };
 
 struct Certificate {

@@ -32,12 +32,18 @@ std::string text_of(const Set& s) {
     return out + "}";
 }
 
-std::string cell_text(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
+std::string cell_text(Cell c) {
+    return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]";
+}
 
-std::string time_text(std::int64_t t) { return t == kInfinite ? std::string("infinity") : std::to_string(t); }
+std::string time_text(std::int64_t t) {
+    return t == kInfinite ? std::string("infinity") : std::to_string(t);
+}
 
 // Saturating arithmetic on times where kInfinite is infinity.
-std::int64_t plus(std::int64_t a, std::int64_t b) { return a == kInfinite || b == kInfinite ? kInfinite : a + b; }
+std::int64_t plus(std::int64_t a, std::int64_t b) {
+    return a == kInfinite || b == kInfinite ? kInfinite : a + b;
+}
 
 const char* ordinal(std::size_t i) {
     constexpr const char* names[] = {"first", "second", "third", "fourth"};
@@ -57,21 +63,34 @@ class Checker {
             case Rule::head_on_edge:
             case Rule::semi_head_on_vertex:
             case Rule::head_on_vertex:
-            case Rule::target: expect_children(pattern_sets()); break;
+            case Rule::target:
+                expect_children(pattern_sets());
+                break;
             case Rule::corridor:
-            case Rule::pseudo_corridor: corridor(); break;
-            case Rule::target_corridor: target_corridor(); break;
-            case Rule::rectangle: rectangle(); break;
+            case Rule::pseudo_corridor:
+                corridor();
+                break;
+            case Rule::target_corridor:
+                target_corridor();
+                break;
+            case Rule::rectangle:
+                rectangle();
+                break;
         }
     }
 
   private:
-    [[noreturn]] void fail(const std::string& message) const { reject_node(node_, cert_, message, split_.rule); }
+    [[noreturn]] void fail(const std::string& message) const {
+        reject_node(node_, cert_, message, split_.rule);
+    }
 
-    const NodeRecord& child(std::size_t i) const { return cert_.nodes[static_cast<std::size_t>(split_.children[i])]; }
+    const NodeRecord& child(std::size_t i) const {
+        return cert_.nodes[static_cast<std::size_t>(split_.children[i])];
+    }
     Set child_set(std::size_t i) const { return normalised(child(i).add); }
     std::string child_name(std::size_t i) const {
-        return "the " + std::string(ordinal(i)) + " child (node " + std::to_string(child(i).id) + ")";
+        return "the " + std::string(ordinal(i)) + " child (node " + std::to_string(child(i).id) +
+               ")";
     }
 
     void expect_children(const std::vector<Set>& expected) const {
@@ -79,7 +98,8 @@ class Checker {
             const Set want = normalised(expected[i]);
             const Set got = child_set(i);
             if (got != want)
-                fail(child_name(i) + " adds " + text_of(got) + " but the rule's set for this binding is " + text_of(want));
+                fail(child_name(i) + " adds " + text_of(got) +
+                     " but the rule's set for this binding is " + text_of(want));
         }
     }
 
@@ -89,11 +109,15 @@ class Checker {
         auto V = [](int a, Cell x, std::int64_t tt) { return vertex(a, x, tt); };
         auto E = [](int a, Cell x, Cell y, std::int64_t tt) { return edge(a, x, y, tt); };
         switch (split_.rule) {
-            case Rule::cbs_vertex: return {{V(ai, b_.v, t)}, {V(aj, b_.v, t)}};
-            case Rule::cbs_edge: return {{E(ai, b_.u, b_.v, t)}, {E(aj, b_.v, b_.u, t)}};
-            case Rule::semi_head_on_edge: return {{E(ai, b_.u, b_.v, t), V(ai, b_.u, t)}, {E(aj, b_.v, b_.u, t)}};
+            case Rule::cbs_vertex:
+                return {{V(ai, b_.v, t)}, {V(aj, b_.v, t)}};
+            case Rule::cbs_edge:
+                return {{E(ai, b_.u, b_.v, t)}, {E(aj, b_.v, b_.u, t)}};
+            case Rule::semi_head_on_edge:
+                return {{E(ai, b_.u, b_.v, t), V(ai, b_.u, t)}, {E(aj, b_.v, b_.u, t)}};
             case Rule::head_on_edge:
-                return {{E(ai, b_.u, b_.v, t), E(ai, b_.u, b_.v, t + 1)}, {E(aj, b_.v, b_.u, t), E(aj, b_.v, b_.u, t + 1)}};
+                return {{E(ai, b_.u, b_.v, t), E(ai, b_.u, b_.v, t + 1)},
+                        {E(aj, b_.v, b_.u, t), E(aj, b_.v, b_.u, t + 1)}};
             case Rule::semi_head_on_vertex:
                 return {{V(ai, b_.v, t), E(ai, b_.v_pre, b_.v, t + 1)},
                         {V(ai, b_.v, t), E(aj, b_.v, b_.v_pre, t + 1), V(aj, b_.v, t + 1)},
@@ -103,8 +127,10 @@ class Checker {
                         {V(ai, b_.v, t), E(aj, b_.v, b_.v_pre, t + 1), V(aj, b_.v, t + 1)},
                         {V(aj, b_.v, t), E(aj, b_.v_post, b_.v, t + 1)},
                         {V(aj, b_.v, t), E(ai, b_.v, b_.v_post, t + 1), V(ai, b_.v, t + 1)}};
-            case Rule::target: return {{length_min(aj, t)}, {length_max(aj, t)}};
-            default: return {};
+            case Rule::target:
+                return {{length_min(aj, t)}, {length_max(aj, t)}};
+            default:
+                return {};
         }
     }
 
@@ -117,18 +143,20 @@ class Checker {
     void check_chain(std::size_t min_size) const {
         const auto& ch = b_.chain;
         if (ch.size() < min_size)
-            fail("the chain has " + std::to_string(ch.size()) + " cells; this rule needs at least " +
-                 std::to_string(min_size));
+            fail("the chain has " + std::to_string(ch.size()) +
+                 " cells; this rule needs at least " + std::to_string(min_size));
         std::set<Cell> seen;
         for (Cell c : ch)
             if (!seen.insert(c).second) fail("chain cell " + cell_text(c) + " appears twice");
         const Grid& g = inst_.grid;
         for (std::size_t i = 1; i + 1 < ch.size(); ++i) {
             const Cell c = ch[i];
-            for (Cell n : {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}}) {
+            for (Cell n :
+                 {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}}) {
                 if (!g.passable(n) || n == ch[i - 1] || n == ch[i + 1]) continue;
-                fail("inner chain cell " + cell_text(c) + " (x_" + std::to_string(i) + ") has the free neighbour " +
-                     cell_text(n) + ", which is neither x_" + std::to_string(i - 1) + " nor x_" + std::to_string(i + 1));
+                fail("inner chain cell " + cell_text(c) + " (x_" + std::to_string(i) +
+                     ") has the free neighbour " + cell_text(n) + ", which is neither x_" +
+                     std::to_string(i - 1) + " nor x_" + std::to_string(i + 1));
             }
         }
     }
@@ -145,18 +173,20 @@ class Checker {
     // Returns its end (kForever for null).
     std::int64_t range_end_of(std::size_t i, int agent, Cell cell) const {
         const Set s = child_set(i);
-        if (s.size() != 1 || s[0].kind != ConstraintKind::range || s[0].agent != agent || s[0].first != cell || s[0].t != 0)
+        if (s.size() != 1 || s[0].kind != ConstraintKind::range || s[0].agent != agent ||
+            s[0].first != cell || s[0].t != 0)
             fail(child_name(i) + " adds " + text_of(s) + " but the rule's set is {[\"range\", " +
                  std::to_string(agent) + ", " + cell_text(cell) + ", 0, R]}");
         return s[0].t_end;
     }
 
     // The range end of child i must be at most `limit` (any end when it is infinite).
-    void range_within(std::size_t i, std::int64_t end, std::int64_t limit, const std::string& formula,
-                      const std::string& why) const {
+    void range_within(std::size_t i, std::int64_t end, std::int64_t limit,
+                      const std::string& formula, const std::string& why) const {
         if (limit == kInfinite) return;
         if (end == kForever || end > limit)
-            fail(child_name(i) + "'s range ends at " + (end == kForever ? std::string("null (forever)") : std::to_string(end)) +
+            fail(child_name(i) + "'s range ends at " +
+                 (end == kForever ? std::string("null (forever)") : std::to_string(end)) +
                  ", after " + formula + " = " + std::to_string(limit) + " (" + why + ")");
     }
 
@@ -168,16 +198,19 @@ class Checker {
         const bool pseudo = split_.rule == Rule::pseudo_corridor;
         const auto& ch = b_.chain;
         if (pseudo) {
-            if (ch.size() != 2) fail("a pseudo-corridor's chain is [e0, e1], this one has " + std::to_string(ch.size()) + " cells");
+            if (ch.size() != 2)
+                fail("a pseudo-corridor's chain is [e0, e1], this one has " +
+                     std::to_string(ch.size()) + " cells");
             if (ch[0] == ch[1]) fail("a pseudo-corridor needs e0 != e1");
         } else {
             check_chain(3);
             const std::size_t i1 = inner_index(inst_.starts[static_cast<std::size_t>(b_.agent1)]);
             const std::size_t i2 = inner_index(inst_.starts[static_cast<std::size_t>(b_.agent2)]);
             if (i1 > 0 && i2 > 0 && i1 > i2)
-                fail("both agents start inside the corridor and a1 (agent " + std::to_string(b_.agent1) +
-                     ", at x_" + std::to_string(i1) + ") is not before a2 (agent " + std::to_string(b_.agent2) +
-                     ", at x_" + std::to_string(i2) + ")");
+                fail("both agents start inside the corridor and a1 (agent " +
+                     std::to_string(b_.agent1) + ", at x_" + std::to_string(i1) +
+                     ") is not before a2 (agent " + std::to_string(b_.agent2) + ", at x_" +
+                     std::to_string(i2) + ")");
         }
         const std::size_t m = ch.size() - 2;
         const std::int64_t L = static_cast<std::int64_t>(m) + 1;
@@ -192,16 +225,18 @@ class Checker {
             return std::min(b == kInfinite ? kInfinite : b - 1, plus(t, L));
         };
         auto formula = [&](const char* bn, std::int64_t b, const char* tn, std::int64_t t) {
-            return std::string("min(") + bn + " - 1, " + tn + " + L) = min(" + time_text(b) + " - 1, " + time_text(t) +
-                   " + " + std::to_string(L) + ")";
+            return std::string("min(") + bn + " - 1, " + tn + " + L) = min(" + time_text(b) +
+                   " - 1, " + time_text(t) + " + " + std::to_string(L) + ")";
         };
         range_within(0, r1, limit(b1, t2), formula("b1", b1, "t2", t2),
-                     "b1: agent " + std::to_string(b_.agent1) + "'s earliest arrival at " + cell_text(e1) + " never moving " +
-                         cell_text(ch[m]) + " -> " + cell_text(e1) + "; t2: agent " + std::to_string(b_.agent2) +
+                     "b1: agent " + std::to_string(b_.agent1) + "'s earliest arrival at " +
+                         cell_text(e1) + " never moving " + cell_text(ch[m]) + " -> " +
+                         cell_text(e1) + "; t2: agent " + std::to_string(b_.agent2) +
                          "'s earliest arrival at " + cell_text(e0));
         range_within(1, r2, limit(b2, t1), formula("b2", b2, "t1", t1),
-                     "b2: agent " + std::to_string(b_.agent2) + "'s earliest arrival at " + cell_text(e0) + " never moving " +
-                         cell_text(ch[1]) + " -> " + cell_text(e0) + "; t1: agent " + std::to_string(b_.agent1) +
+                     "b2: agent " + std::to_string(b_.agent2) + "'s earliest arrival at " +
+                         cell_text(e0) + " never moving " + cell_text(ch[1]) + " -> " +
+                         cell_text(e0) + "; t1: agent " + std::to_string(b_.agent1) +
                          "'s earliest arrival at " + cell_text(e1));
     }
 
@@ -211,28 +246,30 @@ class Checker {
         const std::size_t m = ch.size() - 2;
         const int ap = b_.agent1, ah = b_.agent2;
         if (b_.j < 1 || b_.j > static_cast<std::int64_t>(m))
-            fail("\"j\" is " + std::to_string(b_.j) + ", not an inner index 1 .. " + std::to_string(m));
+            fail("\"j\" is " + std::to_string(b_.j) + ", not an inner index 1 .. " +
+                 std::to_string(m));
         const auto j = static_cast<std::size_t>(b_.j);
         const Cell goal_h = inst_.goals[static_cast<std::size_t>(ah)];
         if (goal_h != ch[j])
-            fail("agent " + std::to_string(ah) + "'s goal " + cell_text(goal_h) + " is not x_j = " + cell_text(ch[j]));
+            fail("agent " + std::to_string(ah) + "'s goal " + cell_text(goal_h) +
+                 " is not x_j = " + cell_text(ch[j]));
         const Cell start_p = inst_.starts[static_cast<std::size_t>(ap)];
         for (std::size_t i = j; i <= m; ++i)
             if (ch[i] == start_p)
-                fail("agent " + std::to_string(ap) + " (ap) starts on x_" + std::to_string(i) + " " + cell_text(start_p) +
-                     ", inside x_j .. x_m");
+                fail("agent " + std::to_string(ap) + " (ap) starts on x_" + std::to_string(i) +
+                     " " + cell_text(start_p) + ", inside x_j .. x_m");
         const Cell f = ch.back(), e = ch.front();
         const std::int64_t k = static_cast<std::int64_t>(m) + 1 - b_.j;
         const std::int64_t r = range_end_of(0, ap, f);
         const Set s2 = child_set(1);
         if (s2.size() != 1 || s2[0].kind != ConstraintKind::length_min || s2[0].agent != ah)
-            fail(child_name(1) + " adds " + text_of(s2) + " but the rule's set is {[\"length_min\", " + std::to_string(ah) +
-                 ", M - 1]}");
+            fail(child_name(1) + " adds " + text_of(s2) +
+                 " but the rule's set is {[\"length_min\", " + std::to_string(ah) + ", M - 1]}");
         const std::int64_t big_m = s2[0].t + 1;
         const std::int64_t b = arrival(ap, f, ch[m]);
         range_within(0, r, b == kInfinite ? kInfinite : b - 1, "b - 1 = " + time_text(b) + " - 1",
-                     "b: agent " + std::to_string(ap) + "'s earliest arrival at " + cell_text(f) + " never moving " +
-                         cell_text(ch[m]) + " -> " + cell_text(f));
+                     "b: agent " + std::to_string(ap) + "'s earliest arrival at " + cell_text(f) +
+                         " never moving " + cell_text(ch[m]) + " -> " + cell_text(f));
         const std::int64_t t = arrival(ap, f);
         const Cell start_h = inst_.starts[static_cast<std::size_t>(ah)];
         bool h_in_l = false;
@@ -242,25 +279,28 @@ class Checker {
         if (h_in_l) {
             const std::int64_t s = arrival(ah, ch[j - 1]);
             c = plus(s, 1);
-            c_text = "c = (agent " + std::to_string(ah) + "'s earliest arrival at x_{j-1} " + cell_text(ch[j - 1]) +
-                     ") + 1 = " + time_text(s) + " + 1";
+            c_text = "c = (agent " + std::to_string(ah) + "'s earliest arrival at x_{j-1} " +
+                     cell_text(ch[j - 1]) + ") + 1 = " + time_text(s) + " + 1";
         } else {
             const std::int64_t s = arrival(ah, e);
             c = plus(s, b_.j);
-            c_text = "c = (agent " + std::to_string(ah) + "'s earliest arrival at x_0 " + cell_text(e) + ") + j = " +
-                     time_text(s) + " + " + std::to_string(b_.j);
+            c_text = "c = (agent " + std::to_string(ah) + "'s earliest arrival at x_0 " +
+                     cell_text(e) + ") + j = " + time_text(s) + " + " + std::to_string(b_.j);
         }
         const std::int64_t limit = std::min(c, plus(t, k + 1));
         if (limit != kInfinite && big_m > limit)
-            fail(child_name(1) + " asks cost >= M = " + std::to_string(big_m) + ", above min(c, t + k + 1) = min(" +
-                 time_text(c) + ", " + time_text(t) + " + " + std::to_string(k + 1) + ") = " + std::to_string(limit) + " (" +
-                 c_text + "; t: agent " + std::to_string(ap) + "'s earliest arrival at " + cell_text(f) + ")");
+            fail(child_name(1) + " asks cost >= M = " + std::to_string(big_m) +
+                 ", above min(c, t + k + 1) = min(" + time_text(c) + ", " + time_text(t) + " + " +
+                 std::to_string(k + 1) + ") = " + std::to_string(limit) + " (" + c_text +
+                 "; t: agent " + std::to_string(ap) + "'s earliest arrival at " + cell_text(f) +
+                 ")");
     }
 
     // ---- rectangle ----------------------------------------------------------------
 
     void rectangle() {
-        const std::int64_t sx = b_.sx, sy = b_.sy, c = b_.c, x0 = b_.x0, x1 = b_.x1, y0 = b_.y0, y1 = b_.y1;
+        const std::int64_t sx = b_.sx, sy = b_.sy, c = b_.c, x0 = b_.x0, x1 = b_.x1, y0 = b_.y0,
+                           y1 = b_.y1;
         if (x0 > x1 || y0 > y1) fail("the box needs x0 <= x1 and y0 <= y1");
         if (c + x0 + y0 < 0)
             fail("(iii) fails: c + x0 + y0 = " + std::to_string(c + x0 + y0) + " is negative");
@@ -277,8 +317,9 @@ class Checker {
         const Set bw{barrier(b_.agent2, *c01, *c11, bt)};
         const Set s0 = child_set(0), s1 = child_set(1);
         if (!((s0 == bh && s1 == bw) || (s0 == bw && s1 == bh)))
-            fail("the children add " + text_of(s0) + " and " + text_of(s1) + " but the rule's sets are " + text_of(bh) +
-                 " and " + text_of(bw) + " (in either order)");
+            fail("the children add " + text_of(s0) + " and " + text_of(s1) +
+                 " but the rule's sets are " + text_of(bh) + " and " + text_of(bw) +
+                 " (in either order)");
         const std::vector<int>& dh = q_.start_distances(b_.agent1);
         const std::vector<int>& dw = q_.start_distances(b_.agent2);
         // (i) on R and its ring (corners excluded), for both agents; (ii) below R for
@@ -294,10 +335,12 @@ class Checker {
                 const bool strict = which == 0 ? below : left;
                 if (d == kUnreachable) continue;
                 if (d < in_step || (strict && d == in_step))
-                    fail(std::string(strict ? "(ii)" : "(i)") + " fails for agent " + std::to_string(agent) + " (" +
-                         (which == 0 ? "h" : "w") + ") at " + cell_text(*cell) + " (normalised [" + std::to_string(x) + ", " +
-                         std::to_string(y) + "]): its distance from its start is " + std::to_string(d) + ", " +
-                         (strict ? "not above " : "below ") + "c + x' + y' = " + std::to_string(in_step));
+                    fail(std::string(strict ? "(ii)" : "(i)") + " fails for agent " +
+                         std::to_string(agent) + " (" + (which == 0 ? "h" : "w") + ") at " +
+                         cell_text(*cell) + " (normalised [" + std::to_string(x) + ", " +
+                         std::to_string(y) + "]): its distance from its start is " +
+                         std::to_string(d) + ", " + (strict ? "not above " : "below ") +
+                         "c + x' + y' = " + std::to_string(in_step));
             }
         };
         q_.charge(static_cast<std::uint64_t>((x1 - x0 + 3) * (y1 - y0 + 3)));
@@ -319,7 +362,8 @@ class Checker {
 
 }  // namespace
 
-void check_split(const NodeRecord& node, const Certificate& cert, const Instance& instance, NodeQueries& queries) {
+void check_split(const NodeRecord& node, const Certificate& cert, const Instance& instance,
+                 NodeQueries& queries) {
     Checker(node, cert, instance, queries).run();
 }
 

@@ -23,7 +23,8 @@ class NodeQueries {
     /// The earliest arrival of `agent` at `target` under its effective constraints at
     /// the node, never using the move skip_from -> target when skip_from is given;
     /// kInfinite if none.
-    virtual std::int64_t earliest_arrival(int agent, Cell target, std::optional<Cell> skip_from) = 0;
+    virtual std::int64_t earliest_arrival(int agent, Cell target,
+                                          std::optional<Cell> skip_from) = 0;
     /// BFS distances on the map (no constraints) from the agent's start.
     virtual const std::vector<int>& start_distances(int agent) = 0;
     /// Charges `n` units of work (rectangle cells).

@@ -210,11 +210,13 @@ std::vector<int> path_to(const SearchWorkspace::Impl& ws, std::uint32_t node) {
 }  // namespace
 
 CostResult optimal_cost(const Grid& grid, const ConstraintTable& table, int start, int goal,
-                        std::span<const int> to_goal, WorkBudget& budget, SearchWorkspace& workspace) {
+                        std::span<const int> to_goal, WorkBudget& budget,
+                        SearchWorkspace& workspace) {
     CostResult result;
     if (to_goal[static_cast<std::size_t>(start)] == kUnreachable) return result;
     if (table.earliest_stay() == kInfinite || !table.allowed(start, 0)) return result;
-    const std::int64_t c0 = std::max({table.earliest_stay(), table.length_min() + 1, std::int64_t{0}});
+    const std::int64_t c0 =
+        std::max({table.earliest_stay(), table.length_min() + 1, std::int64_t{0}});
     const std::int64_t lmax = table.length_max();
     if (c0 > lmax) return result;
     if (start == goal && c0 == 0) {

@@ -23,11 +23,17 @@ namespace {
 using Set = std::vector<Constraint>;
 
 struct ConstraintHash {
-    std::size_t operator()(const Constraint& c) const noexcept { return static_cast<std::size_t>(hash_of(c)); }
+    std::size_t operator()(const Constraint& c) const noexcept {
+        return static_cast<std::size_t>(hash_of(c));
+    }
 };
 
-std::int64_t plus(std::int64_t a, std::int64_t b) { return a == kInfinite || b == kInfinite ? kInfinite : a + b; }
-std::string value_text(std::int64_t v) { return v == kInfinite ? std::string("infinity") : std::to_string(v); }
+std::int64_t plus(std::int64_t a, std::int64_t b) {
+    return a == kInfinite || b == kInfinite ? kInfinite : a + b;
+}
+std::string value_text(std::int64_t v) {
+    return v == kInfinite ? std::string("infinity") : std::to_string(v);
+}
 
 // One agent's state at the current node.
 struct AgentState {
@@ -67,18 +73,27 @@ struct Shared {
     const std::vector<int>& goal_distances(int agent) {
         auto& d = to_goal[static_cast<std::size_t>(agent)];
         if (!d) {
-            d = std::make_shared<const std::vector<int>>(
-                bfs_distances(inst.grid, static_cast<int>(inst.grid.index(inst.goals[static_cast<std::size_t>(agent)]))));
+            d = std::make_shared<const std::vector<int>>(bfs_distances(
+                inst.grid,
+                static_cast<int>(inst.grid.index(inst.goals[static_cast<std::size_t>(agent)]))));
             ++goal_bfs;
         }
         return *d;
     }
 
-    Shared(const Instance& i, const Certificate& c, const CertifyOptions& o, WorkBudget& b, CertifyStats& s)
-        : inst(i), cert(c), opt(o), budget(b), stats(s),
-          distances(i.grid, std::max<std::size_t>(4, o.distance_cache_cells / std::max<std::size_t>(i.grid.size(), 1))),
-          agent_of_goal(i.grid.size(), -1), to_goal(i.num_agents()) {
-        for (std::size_t a = 0; a < i.num_agents(); ++a) agent_of_goal[i.grid.index(i.goals[a])] = static_cast<int>(a);
+    Shared(const Instance& i, const Certificate& c, const CertifyOptions& o, WorkBudget& b,
+           CertifyStats& s)
+        : inst(i),
+          cert(c),
+          opt(o),
+          budget(b),
+          stats(s),
+          distances(i.grid, std::max<std::size_t>(4, o.distance_cache_cells /
+                                                         std::max<std::size_t>(i.grid.size(), 1))),
+          agent_of_goal(i.grid.size(), -1),
+          to_goal(i.num_agents()) {
+        for (std::size_t a = 0; a < i.num_agents(); ++a)
+            agent_of_goal[i.grid.index(i.goals[a])] = static_cast<int>(a);
     }
 };
 
@@ -88,8 +103,12 @@ constexpr std::size_t kMaxMemoConstraints = std::size_t{1} << 22;
 class TreeVerifier final : public NodeQueries {
   public:
     TreeVerifier(Shared& s, int tree)
-        : s_(s), tree_(s.cert.trees[static_cast<std::size_t>(tree)]), own_(s.inst.num_agents()),
-          state_(s.inst.num_agents()), start_(s.inst.num_agents(), -1), goal_(s.inst.num_agents(), -1) {}
+        : s_(s),
+          tree_(s.cert.trees[static_cast<std::size_t>(tree)]),
+          own_(s.inst.num_agents()),
+          state_(s.inst.num_agents()),
+          start_(s.inst.num_agents(), -1),
+          goal_(s.inst.num_agents(), -1) {}
 
     std::int64_t run() {
         const Grid& g = s_.inst.grid;
@@ -143,10 +162,11 @@ class TreeVerifier final : public NodeQueries {
             Flaw f;
             f.line = tree_.line;
             f.tree = tree_.id;
-            f.message = "tree " + std::to_string(tree_.id) + " (line " + std::to_string(tree_.line) + ") claims " +
-                        std::to_string(tree_.claim) + " but its verified bound is " + value_text(best) +
-                        " (the least over its frontier, at node " + std::to_string(at.id) + ", line " +
-                        std::to_string(at.line) + ")";
+            f.message = "tree " + std::to_string(tree_.id) + " (line " +
+                        std::to_string(tree_.line) + ") claims " + std::to_string(tree_.claim) +
+                        " but its verified bound is " + value_text(best) +
+                        " (the least over its frontier, at node " + std::to_string(at.id) +
+                        ", line " + std::to_string(at.line) + ")";
             throw Rejection(std::move(f));
         }
         return best;
@@ -159,10 +179,12 @@ class TreeVerifier final : public NodeQueries {
         const int t = static_cast<int>(g.index(target));
         auto dist = s_.distances.from(t);
         const ConstraintTable& table = table_of(agent);
-        s_.budget.begin("the earliest-arrival search of agent " + std::to_string(agent) + " to " + to_string(target));
+        s_.budget.begin("the earliest-arrival search of agent " + std::to_string(agent) + " to " +
+                        to_string(target));
         ++s_.stats.arrival_searches;
         return cert::earliest_arrival(g, table, start_of(agent), goal_of(agent), t,
-                                      skip_from ? static_cast<int>(g.index(*skip_from)) : -1, *dist, s_.budget, s_.ws);
+                                      skip_from ? static_cast<int>(g.index(*skip_from)) : -1, *dist,
+                                      s_.budget, s_.ws);
     }
     const std::vector<int>& start_distances(int agent) override {
         held_.push_back(s_.distances.from(start_of(agent)));
@@ -191,7 +213,9 @@ class TreeVerifier final : public NodeQueries {
         std::vector<Constraint> out = own_[static_cast<std::size_t>(a)];
         const Grid& g = s_.inst.grid;
         for (const Constraint& c : length_maxes_)
-            if (c.agent != a) out.push_back(range(a, g.cell(static_cast<std::size_t>(goal_of(c.agent))), c.t, kForever));
+            if (c.agent != a)
+                out.push_back(
+                    range(a, g.cell(static_cast<std::size_t>(goal_of(c.agent))), c.t, kForever));
         return out;
     }
 
@@ -225,9 +249,11 @@ class TreeVerifier final : public NodeQueries {
         const std::vector<int>& dist = s_.goal_distances(a);
         s_.budget.begin("the cost search of agent " + std::to_string(a));
         ++s_.stats.cost_searches;
-        CostResult r = optimal_cost(s_.inst.grid, table, start_of(a), goal_of(a), dist, s_.budget, s_.ws);
+        CostResult r =
+            optimal_cost(s_.inst.grid, table, start_of(a), goal_of(a), dist, s_.budget, s_.ws);
         st.cost = r.cost;
-        if (r.cost != kInfinite) st.path = std::make_shared<const std::vector<int>>(std::move(r.path));
+        if (r.cost != kInfinite)
+            st.path = std::make_shared<const std::vector<int>>(std::move(r.path));
         const std::size_t size = key.size() + (st.path ? st.path->size() / 8 : 0) + 1;
         if (s_.memo_constraints + size <= kMaxMemoConstraints) {
             s_.memo_constraints += size;
@@ -263,7 +289,8 @@ class TreeVerifier final : public NodeQueries {
                 for (const Constraint& c : node.add) {
                     if (c.agent == a) fresh.push_back(c);
                     if (c.kind == ConstraintKind::length_max && c.agent != a)
-                        fresh.push_back(range(a, g.cell(static_cast<std::size_t>(goal_of(c.agent))), c.t, kForever));
+                        fresh.push_back(range(a, g.cell(static_cast<std::size_t>(goal_of(c.agent))),
+                                              c.t, kForever));
                 }
                 if (fresh.empty()) continue;
                 AgentState& st = state_[static_cast<std::size_t>(a)];
@@ -273,7 +300,8 @@ class TreeVerifier final : public NodeQueries {
                     continue;
                 }
                 bool keeps = true;
-                for (const Constraint& c : fresh) keeps = keeps && !violates(g, *st.path, goal_of(a), c);
+                for (const Constraint& c : fresh)
+                    keeps = keeps && !violates(g, *st.path, goal_of(a), c);
                 if (keeps) {
                     ++s_.stats.witness_reuses;
                     st = AgentState{st.cost, st.path, s_.next_version++, nullptr, nullptr};
@@ -291,10 +319,14 @@ class TreeVerifier final : public NodeQueries {
             bound = std::max(parent_bound, plus(sum, cover));
         }
         if (node.bound && *node.bound > bound)
-            reject_node(node, s_.cert,
-                        "its bound " + std::to_string(*node.bound) + " is above its verified bound " + value_text(bound) +
-                            " (sum of costs " + value_text(sum) + (sum == kInfinite ? "" : ", with the vertex cover of its h and its parent's bound") + ")",
-                        node.split ? std::optional<Rule>(node.split->rule) : std::nullopt);
+            reject_node(
+                node, s_.cert,
+                "its bound " + std::to_string(*node.bound) + " is above its verified bound " +
+                    value_text(bound) + " (sum of costs " + value_text(sum) +
+                    (sum == kInfinite ? ""
+                                      : ", with the vertex cover of its h and its parent's bound") +
+                    ")",
+                node.split ? std::optional<Rule>(node.split->rule) : std::nullopt);
         if (node.split) {
             held_.clear();
             guarded(node, [&] { check_split(node, s_.cert, s_.inst, *this); });
@@ -304,7 +336,8 @@ class TreeVerifier final : public NodeQueries {
     }
 
     void leave(const NodeRecord& node, std::vector<std::pair<int, AgentState>>& undo) {
-        for (auto it = undo.rbegin(); it != undo.rend(); ++it) state_[static_cast<std::size_t>(it->first)] = std::move(it->second);
+        for (auto it = undo.rbegin(); it != undo.rend(); ++it)
+            state_[static_cast<std::size_t>(it->first)] = std::move(it->second);
         undo.clear();
         for (auto it = node.add.rbegin(); it != node.add.rend(); ++it) {
             own_[static_cast<std::size_t>(it->agent)].pop_back();
@@ -322,7 +355,8 @@ class TreeVerifier final : public NodeQueries {
             const std::vector<int>& dist = s_.goal_distances(a);
             s_.budget.begin("the MDD of agent " + std::to_string(a));
             ++s_.stats.mdds;
-            st.mdd = std::make_shared<const Mdd>(build_mdd(s_.inst.grid, table, start_of(a), goal_of(a), st.cost, dist, s_.budget));
+            st.mdd = std::make_shared<const Mdd>(
+                build_mdd(s_.inst.grid, table, start_of(a), goal_of(a), st.cost, dist, s_.budget));
         }
         return *st.mdd;
     }
@@ -337,7 +371,8 @@ class TreeVerifier final : public NodeQueries {
         }
         const Mdd& mi = mdd_of(i);
         const Mdd& mj = mdd_of(j);
-        s_.budget.begin("the pair test of agents " + std::to_string(i) + " and " + std::to_string(j));
+        s_.budget.begin("the pair test of agents " + std::to_string(i) + " and " +
+                        std::to_string(j));
         ++s_.stats.pair_tests;
         const bool dep = !conflict_free_pair_exists(mi, mj, s_.budget);
         if (s_.pairs.size() > (std::size_t{1} << 20)) s_.pairs.clear();
@@ -370,34 +405,40 @@ class TreeVerifier final : public NodeQueries {
                 const NodeRecord& root = s_.cert.nodes[static_cast<std::size_t>(t.root)];
                 for (const Constraint& c : root.add)
                     if (!effective_here(c))
-                        reject_node(node, s_.cert,
-                                    "\"h\" edge (" + std::to_string(e.i) + ", " + std::to_string(e.j) + ") refers to tree " +
-                                        std::to_string(t.id) + ", whose root constraint " + to_string(c) +
-                                        " is not among the effective constraints of agents " + std::to_string(e.i) +
-                                        " and " + std::to_string(e.j) + " here");
+                        reject_node(
+                            node, s_.cert,
+                            "\"h\" edge (" + std::to_string(e.i) + ", " + std::to_string(e.j) +
+                                ") refers to tree " + std::to_string(t.id) +
+                                ", whose root constraint " + to_string(c) +
+                                " is not among the effective constraints of agents " +
+                                std::to_string(e.i) + " and " + std::to_string(e.j) + " here");
                 supported = t.claim - ci - cj;
-                why = "tree " + std::to_string(t.id) + " proves " + std::to_string(t.claim) + ", minus c_" +
-                      std::to_string(e.i) + " = " + std::to_string(ci) + " and c_" + std::to_string(e.j) + " = " +
-                      std::to_string(cj) + ", supports " + std::to_string(supported);
+                why = "tree " + std::to_string(t.id) + " proves " + std::to_string(t.claim) +
+                      ", minus c_" + std::to_string(e.i) + " = " + std::to_string(ci) + " and c_" +
+                      std::to_string(e.j) + " = " + std::to_string(cj) + ", supports " +
+                      std::to_string(supported);
             }
             if (e.dependent && supported < e.w) {
                 if (dependent(e.i, e.j)) {
                     supported = std::max<std::int64_t>(supported, 1);
                     why += std::string(why.empty() ? "" : "; ") + "dependent supports 1";
                 } else {
-                    why += std::string(why.empty() ? "" : "; ") + "the agents are not dependent: they have conflict-free paths of costs " +
+                    why += std::string(why.empty() ? "" : "; ") +
+                           "the agents are not dependent: they have conflict-free paths of costs " +
                            std::to_string(ci) + " and " + std::to_string(cj);
                 }
             }
             if (e.w > supported)
                 reject_node(node, s_.cert,
-                            "\"h\" edge (" + std::to_string(e.i) + ", " + std::to_string(e.j) + ") has weight " +
-                                std::to_string(e.w) + ", more than its justification supports (" + why + ")",
+                            "\"h\" edge (" + std::to_string(e.i) + ", " + std::to_string(e.j) +
+                                ") has weight " + std::to_string(e.w) +
+                                ", more than its justification supports (" + why + ")",
                             node.split ? std::optional<Rule>(node.split->rule) : std::nullopt);
             edges.push_back({local.at(e.i), local.at(e.j), e.w});
         }
         ++s_.stats.covers;
-        const CoverResult cover = min_weighted_vertex_cover(static_cast<int>(local.size()), edges, s_.opt.max_cover_work);
+        const CoverResult cover =
+            min_weighted_vertex_cover(static_cast<int>(local.size()), edges, s_.opt.max_cover_work);
         s_.stats.cover_work += cover.work;
         // Cover work runs about 100 times faster than search work: charged so.
         s_.budget.begin("the vertex cover");
@@ -418,8 +459,9 @@ class TreeVerifier final : public NodeQueries {
 
 }  // namespace
 
-std::vector<std::int64_t> verify_trees(const Instance& instance, const Certificate& cert, const CertifyOptions& options,
-                                       WorkBudget& budget, CertifyStats& stats) {
+std::vector<std::int64_t> verify_trees(const Instance& instance, const Certificate& cert,
+                                       const CertifyOptions& options, WorkBudget& budget,
+                                       CertifyStats& stats) {
     Shared shared(instance, cert, options, budget, stats);
     // Trees whose bounds a heuristic uses first (the reader rejected cycles).
     std::vector<int> order;

@@ -52,8 +52,9 @@ class Solver {
         std::vector<std::int64_t> forced(static_cast<std::size_t>(c_.n), 0);
         for (int v = k; v < c_.n; ++v)
             for (auto [u, w] : c_.adj[static_cast<std::size_t>(v)])
-                if (u < k) forced[static_cast<std::size_t>(v)] =
-                    std::max(forced[static_cast<std::size_t>(v)], w - x_[static_cast<std::size_t>(u)]);
+                if (u < k)
+                    forced[static_cast<std::size_t>(v)] = std::max(
+                        forced[static_cast<std::size_t>(v)], w - x_[static_cast<std::size_t>(u)]);
         std::int64_t lb = sum;
         for (int v = k; v < c_.n; ++v) lb += forced[static_cast<std::size_t>(v)];
         // Greedy matching over residual weights between unassigned vertices.
@@ -94,10 +95,13 @@ class Solver {
         std::int64_t lo = 0;
         bool later_neighbour = false;
         for (auto [u, w] : c_.adj[static_cast<std::size_t>(k)]) {
-            if (u < k) lo = std::max(lo, w - x_[static_cast<std::size_t>(u)]);
-            else later_neighbour = true;
+            if (u < k)
+                lo = std::max(lo, w - x_[static_cast<std::size_t>(u)]);
+            else
+                later_neighbour = true;
         }
-        const std::int64_t hi = later_neighbour ? std::max(lo, c_.max_w[static_cast<std::size_t>(k)]) : lo;
+        const std::int64_t hi =
+            later_neighbour ? std::max(lo, c_.max_w[static_cast<std::size_t>(k)]) : lo;
         for (std::int64_t v = lo; v <= hi && !stopped_; ++v) {
             if (sum + v >= best_) break;
             x_[static_cast<std::size_t>(k)] = v;
@@ -121,12 +125,13 @@ class Solver {
 std::int64_t lp_bound(const Component& c) {
     const int n = c.n;
     // Minimise the cost -w over perfect matchings (non-edges cost 0: unmatched).
-    std::vector<std::vector<std::int64_t>> cost(static_cast<std::size_t>(n) + 1,
-                                                std::vector<std::int64_t>(static_cast<std::size_t>(n) + 1, 0));
+    std::vector<std::vector<std::int64_t>> cost(
+        static_cast<std::size_t>(n) + 1,
+        std::vector<std::int64_t>(static_cast<std::size_t>(n) + 1, 0));
     for (int v = 0; v < n; ++v)
         for (auto [u, w] : c.adj[static_cast<std::size_t>(v)])
-            cost[static_cast<std::size_t>(v) + 1][static_cast<std::size_t>(u) + 1] =
-                std::min(cost[static_cast<std::size_t>(v) + 1][static_cast<std::size_t>(u) + 1], -w);
+            cost[static_cast<std::size_t>(v) + 1][static_cast<std::size_t>(u) + 1] = std::min(
+                cost[static_cast<std::size_t>(v) + 1][static_cast<std::size_t>(u) + 1], -w);
     constexpr std::int64_t inf = std::numeric_limits<std::int64_t>::max() / 4;
     const auto N = static_cast<std::size_t>(n);
     std::vector<std::int64_t> pu(N + 1, 0), pv(N + 1, 0), way_cost(N + 1);
@@ -205,12 +210,14 @@ CoverResult min_weighted_vertex_cover(int num_vertices, const std::vector<Weight
     std::iota(parent.begin(), parent.end(), 0);
     auto root = [&](int v) {
         while (parent[static_cast<std::size_t>(v)] != v) {
-            parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+            parent[static_cast<std::size_t>(v)] =
+                parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
             v = parent[static_cast<std::size_t>(v)];
         }
         return v;
     };
-    for (const auto& [p, w] : weight) parent[static_cast<std::size_t>(root(p.first))] = root(p.second);
+    for (const auto& [p, w] : weight)
+        parent[static_cast<std::size_t>(root(p.first))] = root(p.second);
     std::vector<int> degree(static_cast<std::size_t>(num_vertices), 0);
     for (const auto& [p, w] : weight) {
         ++degree[static_cast<std::size_t>(p.first)];
@@ -235,8 +242,10 @@ CoverResult min_weighted_vertex_cover(int num_vertices, const std::vector<Weight
             const int la = a->second, lb = local.at(p.second);
             c.adj[static_cast<std::size_t>(la)].push_back({lb, w});
             c.adj[static_cast<std::size_t>(lb)].push_back({la, w});
-            c.max_w[static_cast<std::size_t>(la)] = std::max(c.max_w[static_cast<std::size_t>(la)], w);
-            c.max_w[static_cast<std::size_t>(lb)] = std::max(c.max_w[static_cast<std::size_t>(lb)], w);
+            c.max_w[static_cast<std::size_t>(la)] =
+                std::max(c.max_w[static_cast<std::size_t>(la)], w);
+            c.max_w[static_cast<std::size_t>(lb)] =
+                std::max(c.max_w[static_cast<std::size_t>(lb)], w);
         }
         bool exact = true;
         std::uint64_t work = 0;

@@ -36,8 +36,8 @@ struct Mdd {
 /// The MDD of cost `cost` (>= 0) from `start` to `goal` under `table`; empty if the
 /// cost is below what the table's goal and length constraints allow. `to_goal`: BFS
 /// distances to the goal. Charges the budget per state; throws WorkLimit past it.
-Mdd build_mdd(const Grid& grid, const ConstraintTable& table, int start, int goal, std::int64_t cost,
-              std::span<const int> to_goal, WorkBudget& budget);
+Mdd build_mdd(const Grid& grid, const ConstraintTable& table, int start, int goal,
+              std::int64_t cost, std::span<const int> to_goal, WorkBudget& budget);
 
 /// True if some path through `a` and some path through `b` (each agent at its goal
 /// after its cost) have no vertex conflict and no swap at any time. Requires distinct

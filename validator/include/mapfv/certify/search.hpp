@@ -34,7 +34,8 @@ class WorkLimit : public std::runtime_error {
 /// counted per piece of work and in total. Not thread-safe; one per check.
 class WorkBudget {
   public:
-    WorkBudget(std::uint64_t total, std::uint64_t per_piece) : total_(total), per_piece_(per_piece) {}
+    WorkBudget(std::uint64_t total, std::uint64_t per_piece)
+        : total_(total), per_piece_(per_piece) {}
     /// Starts a new piece of work (a search, an MDD, ...) named `what` for messages.
     void begin(std::string what) {
         piece_ = 0;

@@ -9,14 +9,14 @@
 namespace mapfv::cert {
 
 struct WeightedEdge {
-    int a = 0, b = 0;      ///< vertices in [0, num_vertices), a != b
-    std::int64_t w = 0;    ///< weight >= 1
+    int a = 0, b = 0;    ///< vertices in [0, num_vertices), a != b
+    std::int64_t w = 0;  ///< weight >= 1
 };
 
 struct CoverResult {
-    std::int64_t value = 0;   ///< the minimum (a lower bound of it when !exact)
-    bool exact = true;        ///< false: a component's search hit the work limit
-    std::uint64_t work = 0;   ///< search nodes times the size of their component
+    std::int64_t value = 0;  ///< the minimum (a lower bound of it when !exact)
+    bool exact = true;       ///< false: a component's search hit the work limit
+    std::uint64_t work = 0;  ///< search nodes times the size of their component
 };
 
 /// The largest weight taken as is; heavier edges count with this weight (a smaller
