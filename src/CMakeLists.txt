@@ -61,7 +61,8 @@ hocbs_layer(hocbs_render SOURCES render/svg.cpp LINKS hocbs_core hocbs::mapfv)
 hocbs_layer(hocbs_audit
   SOURCES audit/validation.cpp audit/lemma_check.cpp audit/rule_spec.cpp
           audit/tiny_generators.cpp audit/shrink.cpp audit/command_template.cpp audit/lint.cpp
-          audit/generator_audit.cpp audit/solver_audit.cpp audit/campaign.cpp audit/claim.cpp
+          audit/generator_audit.cpp audit/solver_audit.cpp audit/command_solver.cpp
+          audit/answer_check.cpp audit/campaign.cpp audit/claim.cpp
   LINKS hocbs_search hocbs_gen hocbs_process hocbs::mapfv)
 hocbs_layer(hocbs_convert SOURCES convert/plan_convert.cpp LINKS hocbs_audit)
 hocbs_layer(hocbs_bench

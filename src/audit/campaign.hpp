@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "audit/answer_check.hpp"
 #include "audit/shrink.hpp"
 #include "audit/solver_audit.hpp"
 #include "audit/tiny_generators.hpp"

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "audit/claim.hpp"
+#include "audit/command_solver.hpp"
 #include "audit/solver_audit.hpp"
 #include "audit/validation.hpp"
 #include "cli/commands.hpp"

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "audit/campaign.hpp"
+#include "audit/command_solver.hpp"
 #include "audit/command_template.hpp"
 #include "audit/solver_audit.hpp"
 #include "cli/audit_campaign.hpp"

@@ -11,8 +11,10 @@
 #include <set>
 #include <sstream>
 
+#include "audit/answer_check.hpp"
 #include "audit/campaign.hpp"
 #include "audit/claim.hpp"
+#include "audit/command_solver.hpp"
 #include "audit/shrink.hpp"
 #include "audit/solver_audit.hpp"
 #include "audit/tiny_generators.hpp"
