@@ -66,7 +66,7 @@ hocbs_layer(hocbs_audit
   LINKS hocbs_search hocbs_gen hocbs_process hocbs::mapfv)
 hocbs_layer(hocbs_convert SOURCES convert/plan_convert.cpp LINKS hocbs_audit)
 hocbs_layer(hocbs_bench
-  SOURCES bench/suite.cpp bench/results.cpp bench/runner.cpp bench/external.cpp
+  SOURCES bench/suite.cpp bench/jobs.cpp bench/results.cpp bench/runner.cpp bench/external.cpp
           bench/side_by_side.cpp bench/distribute.cpp bench/report.cpp
   LINKS hocbs_audit hocbs_gen hocbs_process)
 foreach(t hocbs_core hocbs_low_level hocbs_ct hocbs_reasoning hocbs_heuristics hocbs_process

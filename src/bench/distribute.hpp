@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/suite.hpp"
+#include "bench/jobs.hpp"
 
 namespace hocbs::bench {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/jobs.hpp"
 #include "bench/results.hpp"
-#include "bench/suite.hpp"
 
 namespace hocbs::bench {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/suite.hpp"
+#include "bench/jobs.hpp"
 #include "core/conflict.hpp"
 
 namespace hocbs::bench {

@@ -12,10 +12,10 @@
 
 #include "bench/distribute.hpp"
 #include "bench/external.hpp"
+#include "bench/jobs.hpp"
 #include "bench/report.hpp"
 #include "bench/results.hpp"
 #include "bench/runner.hpp"
-#include "bench/suite.hpp"
 #include "cli/commands.hpp"
 #include "cli/numbers.hpp"
 #include "io/input_error.hpp"

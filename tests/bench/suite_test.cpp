@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "bench/suite.hpp"
+#include "bench/jobs.hpp"
 #include "ct/solver_config.hpp"
 #include "io/input_error.hpp"
 
