@@ -253,82 +253,114 @@ std::vector<SvgMark> marks_from_report(const mapfv::Report& report) {
     return out;
 }
 
-std::string render_svg(const Instance& inst, const std::vector<std::vector<Point>>& paths,
-                       const std::vector<SvgMark>& marks, const SvgOptions& options) {
-    const Grid& grid = inst.grid;
-    const int W = grid.width(), H = grid.height();
-    const double px = options.cell_pixels > 0 ? options.cell_pixels
-                                              : std::clamp(800.0 / std::max(W, H), 2.0, 32.0);
-    const double unit = 1.0 / px;  // one pixel in cell units
-    const double margin = 6 * unit;
-    const double font_px = 12;
-    const double font = font_px * unit, line_h = 1.35 * font;
+namespace {
 
+// Everything the parts of a picture share: sizes in cell units, the time frame of an
+// animation, what is drawn, and the caption's lines.
+struct Layout {
+    int W = 0, H = 0;
+    double px = 0;    // pixels per cell
+    double unit = 0;  // one pixel in cell units
+    double margin = 0, font = 0, line_h = 0;
     int horizon = 0;  // the last time any path moves
-    for (const auto& p : paths) horizon = std::max(horizon, static_cast<int>(p.size()) - 1);
-    const bool animate = options.animate && !paths.empty();
-    const bool at_time = !animate && options.time.has_value();
-    const bool counter = animate || at_time;
+    bool animate = false, at_time = false, counter = false;
+    std::vector<std::pair<std::string, bool>> footer;  // caption lines, is a violation
+    double vx = 0, vy = 0, vw = 0, vh = 0;             // the view box
+    // Marker sizes: a fraction of a cell, but never below a few pixels on large maps.
+    double path_w = 0, start_r = 0, goal_s = 0, goal_w = 0, agent_r = 0, agent_w = 0;
+    double mark_s = 0, mark_w = 0;
+    double cycle_steps = 0;  // an animation's length in steps, the final hold included
+    std::string dur;         // ... in seconds, as SMIL writes it
+};
+
+Layout make_layout(const Instance& inst, const std::vector<std::vector<Point>>& paths,
+                   const std::vector<SvgMark>& marks, const SvgOptions& options) {
+    Layout L;
+    const Grid& grid = inst.grid;
+    L.W = grid.width();
+    L.H = grid.height();
+    L.px = options.cell_pixels > 0 ? options.cell_pixels
+                                   : std::clamp(800.0 / std::max(L.W, L.H), 2.0, 32.0);
+    L.unit = 1.0 / L.px;
+    L.margin = 6 * L.unit;
+    const double font_px = 12;
+    L.font = font_px * L.unit;
+    L.line_h = 1.35 * L.font;
+
+    for (const auto& p : paths) L.horizon = std::max(L.horizon, static_cast<int>(p.size()) - 1);
+    L.animate = options.animate && !paths.empty();
+    L.at_time = !L.animate && options.time.has_value();
+    L.counter = L.animate || L.at_time;
 
     // Footer text: the title, then the marks' messages.
-    const double width_px = W * px + 12;
+    const double width_px = L.W * L.px + 12;
     const std::size_t chars =
         std::max<std::size_t>(12, static_cast<std::size_t>(width_px / (0.56 * font_px)));
-    std::vector<std::pair<std::string, bool>> footer;  // line, is a violation
-    for (const std::string& l : wrap(options.title, chars)) footer.emplace_back(l, false);
+    for (const std::string& l : wrap(options.title, chars)) L.footer.emplace_back(l, false);
     const std::size_t listed = std::min<std::size_t>(marks.size(), 3);
     for (std::size_t i = 0; i < listed; ++i)
-        for (const std::string& l : wrap(marks[i].message, chars)) footer.emplace_back(l, true);
+        for (const std::string& l : wrap(marks[i].message, chars)) L.footer.emplace_back(l, true);
     if (marks.size() > listed)
-        footer.emplace_back("and " + std::to_string(marks.size() - listed) + " more violations",
-                            true);
+        L.footer.emplace_back("and " + std::to_string(marks.size() - listed) + " more violations",
+                              true);
 
-    const double header_h = counter ? line_h + 2 * unit : 0;
-    const double footer_h = footer.empty() ? 0 : footer.size() * line_h + 4 * unit;
-    const double vx = -margin, vy = -margin - header_h;
-    const double vw = W + 2 * margin, vh = H + 2 * margin + header_h + footer_h;
+    const double header_h = L.counter ? L.line_h + 2 * L.unit : 0;
+    const double footer_h = L.footer.empty() ? 0 : L.footer.size() * L.line_h + 4 * L.unit;
+    L.vx = -L.margin;
+    L.vy = -L.margin - header_h;
+    L.vw = L.W + 2 * L.margin;
+    L.vh = L.H + 2 * L.margin + header_h + footer_h;
 
-    // Marker sizes: a fraction of a cell, but never below a few pixels on large maps.
-    const double path_w = std::max(0.22, 1.6 * unit);
-    const double start_r = std::max(0.3, 2.2 * unit);
-    const double goal_s = std::max(0.62, 5.0 * unit), goal_w = std::max(0.12, 1.1 * unit);
-    const double agent_r = std::max(0.4, 3.2 * unit), agent_w = std::max(0.06, 0.8 * unit);
-    const double mark_s = std::max(1.2, 11.0 * unit), mark_w = std::max(0.1, 1.6 * unit);
+    L.path_w = std::max(0.22, 1.6 * L.unit);
+    L.start_r = std::max(0.3, 2.2 * L.unit);
+    L.goal_s = std::max(0.62, 5.0 * L.unit);
+    L.goal_w = std::max(0.12, 1.1 * L.unit);
+    L.agent_r = std::max(0.4, 3.2 * L.unit);
+    L.agent_w = std::max(0.06, 0.8 * L.unit);
+    L.mark_s = std::max(1.2, 11.0 * L.unit);
+    L.mark_w = std::max(0.1, 1.6 * L.unit);
 
     const int hold = 2;  // steps the last frame stays before the animation restarts
-    const double cycle_steps = horizon + hold;
-    const std::string dur = num(cycle_steps * options.seconds_per_step) + "s";
+    L.cycle_steps = L.horizon + hold;
+    L.dur = num(L.cycle_steps * options.seconds_per_step) + "s";
+    return L;
+}
 
-    std::string out;
-    out.reserve(4096 + static_cast<std::size_t>(W) * H / 4 + paths.size() * 256);
+// The document, the background, the cell grid and the obstacles.
+void append_map(std::string& out, const Grid& grid, const Layout& L, const SvgOptions& options) {
     out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
-           num(std::round(vw * px)) + "\" height=\"" + num(std::round(vh * px)) + "\" viewBox=\"" +
-           num(vx) + " " + num(vy) + " " + num(vw) + " " + num(vh) +
-           "\" font-family=\"DejaVu Sans, Verdana, sans-serif\" font-size=\"" + num(font) + "\">\n";
+           num(std::round(L.vw * L.px)) + "\" height=\"" + num(std::round(L.vh * L.px)) +
+           "\" viewBox=\"" + num(L.vx) + " " + num(L.vy) + " " + num(L.vw) + " " + num(L.vh) +
+           "\" font-family=\"DejaVu Sans, Verdana, sans-serif\" font-size=\"" + num(L.font) +
+           "\">\n";
     out +=
         "<title>" + xml_escape(options.title.empty() ? "hocbs plan" : options.title) + "</title>\n";
-    out += "<rect x=\"" + num(vx) + "\" y=\"" + num(vy) + "\" width=\"" + num(vw) + "\" height=\"" +
-           num(vh) + "\" fill=\"#ffffff\"/>\n";
-    out += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(W) + "\" height=\"" +
-           std::to_string(H) + "\" fill=\"#f3f3f0\"/>\n";
-    if (px >= 8) {  // cell grid lines, only where cells are big enough to see them
-        out += "<g stroke=\"#d8d8d2\" stroke-width=\"" + num(unit) + "\">\n";
-        for (int x = 1; x < W; ++x)
+    out += "<rect x=\"" + num(L.vx) + "\" y=\"" + num(L.vy) + "\" width=\"" + num(L.vw) +
+           "\" height=\"" + num(L.vh) + "\" fill=\"#ffffff\"/>\n";
+    out += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(L.W) + "\" height=\"" +
+           std::to_string(L.H) + "\" fill=\"#f3f3f0\"/>\n";
+    if (L.px >= 8) {  // cell grid lines, only where cells are big enough to see them
+        out += "<g stroke=\"#d8d8d2\" stroke-width=\"" + num(L.unit) + "\">\n";
+        for (int x = 1; x < L.W; ++x)
             out += "<line x1=\"" + std::to_string(x) + "\" y1=\"0\" x2=\"" + std::to_string(x) +
-                   "\" y2=\"" + std::to_string(H) + "\"/>\n";
-        for (int y = 1; y < H; ++y)
-            out += "<line x1=\"0\" y1=\"" + std::to_string(y) + "\" x2=\"" + std::to_string(W) +
+                   "\" y2=\"" + std::to_string(L.H) + "\"/>\n";
+        for (int y = 1; y < L.H; ++y)
+            out += "<line x1=\"0\" y1=\"" + std::to_string(y) + "\" x2=\"" + std::to_string(L.W) +
                    "\" y2=\"" + std::to_string(y) + "\"/>\n";
         out += "</g>\n";
     }
     out += "<g id=\"obstacles\" fill=\"#3c3c44\" shape-rendering=\"crispEdges\">\n";
     append_obstacles(out, grid);
     out += "</g>\n";
+}
 
-    // Paths, goals, starts (cell indices shifted to the cell centres).
+// Paths, goals, starts (cell indices shifted to the cell centres).
+void append_plan(std::string& out, const Instance& inst,
+                 const std::vector<std::vector<Point>>& paths, const Layout& L) {
+    const Grid& grid = inst.grid;
     out += "<g transform=\"translate(0.5 0.5)\">\n";
-    out += "<g id=\"paths\" fill=\"none\" stroke-width=\"" + num(path_w) +
+    out += "<g id=\"paths\" fill=\"none\" stroke-width=\"" + num(L.path_w) +
            "\" stroke-linecap=\"round\" stroke-linejoin=\"round\" stroke-opacity=\"0.8\">\n";
     // Each path is shifted by a small per-agent offset so that paths sharing cells stay
     // side by side instead of hiding each other.
@@ -339,38 +371,41 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
         if (shift != 0) out += " transform=\"translate(" + num(shift) + " " + num(shift) + ")\"";
         out += "/>\n";
     }
-    out += "</g>\n<g id=\"goals\" fill=\"none\" stroke-width=\"" + num(goal_w) + "\">\n";
+    out += "</g>\n<g id=\"goals\" fill=\"none\" stroke-width=\"" + num(L.goal_w) + "\">\n";
     for (std::size_t i = 0; i < inst.goals.size(); ++i) {
         const Point g = grid.point(inst.goals[i]);
-        out += "<rect x=\"" + num(g.x - goal_s / 2) + "\" y=\"" + num(g.y - goal_s / 2) +
-               "\" width=\"" + num(goal_s) + "\" height=\"" + num(goal_s) + "\" stroke=\"" +
+        out += "<rect x=\"" + num(g.x - L.goal_s / 2) + "\" y=\"" + num(g.y - L.goal_s / 2) +
+               "\" width=\"" + num(L.goal_s) + "\" height=\"" + num(L.goal_s) + "\" stroke=\"" +
                agent_colour(i) + "\"/>\n";
     }
     out += "</g>\n<g id=\"starts\">\n";
     for (std::size_t i = 0; i < inst.starts.size(); ++i) {
         const Point s = grid.point(inst.starts[i]);
         out += "<circle cx=\"" + std::to_string(s.x) + "\" cy=\"" + std::to_string(s.y) +
-               "\" r=\"" + num(start_r) + "\" fill=\"" + agent_colour(i) + "\"/>\n";
+               "\" r=\"" + num(L.start_r) + "\" fill=\"" + agent_colour(i) + "\"/>\n";
     }
     out += "</g>\n</g>\n";
+}
 
-    // Violations: a red square per cell, labelled with the time.
+// Violations: a red square per cell, labelled with the time.
+void append_marks(std::string& out, const std::vector<SvgMark>& marks, const Layout& L,
+                  const SvgOptions& options) {
     if (!marks.empty()) {
-        out += "<g id=\"violations\" stroke=\"#d00000\" stroke-width=\"" + num(mark_w) + "\">\n";
+        out += "<g id=\"violations\" stroke=\"#d00000\" stroke-width=\"" + num(L.mark_w) + "\">\n";
         const std::size_t drawn = std::min(marks.size(), options.max_marks);
         for (std::size_t m = 0; m < drawn; ++m) {
             const SvgMark& mark = marks[m];
-            const bool now = !at_time || (mark.time && *mark.time == *options.time);
+            const bool now = !L.at_time || (mark.time && *mark.time == *options.time);
             std::string anim;
-            if (animate && mark.time)
-                anim = visibility_animation((*mark.time - 1.0) / cycle_steps,
-                                            (*mark.time + 1.0) / cycle_steps, dur);
+            if (L.animate && mark.time)
+                anim = visibility_animation((*mark.time - 1.0) / L.cycle_steps,
+                                            (*mark.time + 1.0) / L.cycle_steps, L.dur);
             // A group per mark, its message as the tooltip of the marked cells.
             out += "<g><title>" + xml_escape(mark.message) + "</title>\n";
             for (const Point c : mark.cells) {
-                const double x = c.x + 0.5 - mark_s / 2, y = c.y + 0.5 - mark_s / 2;
+                const double x = c.x + 0.5 - L.mark_s / 2, y = c.y + 0.5 - L.mark_s / 2;
                 const std::string geometry = "x=\"" + num(x) + "\" y=\"" + num(y) + "\" width=\"" +
-                                             num(mark_s) + "\" height=\"" + num(mark_s) + "\"";
+                                             num(L.mark_s) + "\" height=\"" + num(L.mark_s) + "\"";
                 out += "<rect " + geometry + " fill=\"none\"/>\n";
                 if (now) {
                     out += "<rect " + geometry + " fill=\"#ff2020\" fill-opacity=\"0.45\"";
@@ -379,31 +414,34 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
             }
             if (mark.time && !mark.cells.empty()) {
                 const Point c = mark.cells.front();
-                out += "<text x=\"" + num(c.x + 0.5 + mark_s / 2 + 2 * unit) + "\" y=\"" +
-                       num(c.y + 0.5 - mark_s / 2) +
+                out += "<text x=\"" + num(c.x + 0.5 + L.mark_s / 2 + 2 * L.unit) + "\" y=\"" +
+                       num(c.y + 0.5 - L.mark_s / 2) +
                        "\" dominant-baseline=\"hanging\" fill=\"#d00000\" stroke=\"#ffffff\" "
                        "stroke-width=\"" +
-                       num(2 * unit) + "\" paint-order=\"stroke\" font-weight=\"bold\">t=" +
+                       num(2 * L.unit) + "\" paint-order=\"stroke\" font-weight=\"bold\">t=" +
                        std::to_string(*mark.time) + "</text>\n";
             }
             out += "</g>\n";
         }
         out += "</g>\n";
     }
+}
 
-    // The agents themselves: at one time, or moving.
-    if ((animate || at_time) && !paths.empty()) {
+// The agents themselves: at one time, or moving.
+void append_agents(std::string& out, const std::vector<std::vector<Point>>& paths, const Layout& L,
+                   const SvgOptions& options) {
+    if ((L.animate || L.at_time) && !paths.empty()) {
         out +=
             "<g id=\"agents\" transform=\"translate(0.5 0.5)\" stroke=\"#ffffff\" "
             "stroke-width=\"" +
-            num(agent_w) + "\">\n";
+            num(L.agent_w) + "\">\n";
         for (std::size_t i = 0; i < paths.size(); ++i) {
             if (paths[i].empty()) continue;
-            const Point p0 = at(paths[i], at_time ? *options.time : 0);
-            out += "<circle r=\"" + num(agent_r) + "\" fill=\"" + agent_colour(i) +
+            const Point p0 = at(paths[i], L.at_time ? *options.time : 0);
+            out += "<circle r=\"" + num(L.agent_r) + "\" fill=\"" + agent_colour(i) +
                    "\" transform=\"translate(" + std::to_string(p0.x) + " " + std::to_string(p0.y) +
                    ")\"";
-            if (!animate) {
+            if (!L.animate) {
                 out += "/>\n";
                 continue;
             }
@@ -418,7 +456,7 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
                     const int dx1 = p[t + 1].x - p[t].x, dy1 = p[t + 1].y - p[t].y;
                     if (dx0 == dx1 && dy0 == dy1) continue;
                 }
-                times += (times.empty() ? "" : ";") + key(t / cycle_steps);
+                times += (times.empty() ? "" : ";") + key(t / L.cycle_steps);
                 values += (values.empty() ? "" : ";") + std::to_string(p[t].x) + " " +
                           std::to_string(p[t].y);
             }
@@ -427,41 +465,61 @@ std::string render_svg(const Instance& inst, const std::vector<std::vector<Point
             out +=
                 "><animateTransform attributeName=\"transform\" type=\"translate\" "
                 "calcMode=\"linear\" dur=\"" +
-                dur + "\" repeatCount=\"indefinite\" keyTimes=\"" + times + "\" values=\"" +
+                L.dur + "\" repeatCount=\"indefinite\" keyTimes=\"" + times + "\" values=\"" +
                 values + "\"/></circle>\n";
         }
         out += "</g>\n";
     }
+}
 
-    // The time counter.
-    if (counter) {
-        const std::string pos = "x=\"0\" y=\"" + num(-margin - 2 * unit) + "\"";
+// The time counter.
+void append_clock(std::string& out, const Layout& L, const SvgOptions& options) {
+    if (L.counter) {
+        const std::string pos = "x=\"0\" y=\"" + num(-L.margin - 2 * L.unit) + "\"";
         out += "<g id=\"clock\" fill=\"#202020\" font-weight=\"bold\">\n";
-        if (at_time) {
+        if (L.at_time) {
             out += "<text " + pos + ">t = " + std::to_string(*options.time) + " / " +
-                   std::to_string(horizon) + "</text>\n";
+                   std::to_string(L.horizon) + "</text>\n";
         } else {
-            for (int t = 0; t <= horizon; ++t) {
-                const double from = t == 0 ? 0.0 : t / cycle_steps;
-                const double to = t == horizon ? 1.0 : (t + 1) / cycle_steps;
+            for (int t = 0; t <= L.horizon; ++t) {
+                const double from = t == 0 ? 0.0 : t / L.cycle_steps;
+                const double to = t == L.horizon ? 1.0 : (t + 1) / L.cycle_steps;
                 out += "<text " + pos + (t == 0 ? "" : " visibility=\"hidden\"") +
-                       ">t = " + std::to_string(t) + " / " + std::to_string(horizon) +
-                       visibility_animation(from, to, dur) + "</text>\n";
+                       ">t = " + std::to_string(t) + " / " + std::to_string(L.horizon) +
+                       visibility_animation(from, to, L.dur) + "</text>\n";
             }
         }
         out += "</g>\n";
     }
+}
 
-    if (!footer.empty()) {
+// The caption: the title and the first violations' messages.
+void append_caption(std::string& out, const Layout& L) {
+    if (!L.footer.empty()) {
         out += "<g id=\"caption\">\n";
-        double y = H + margin + line_h - 0.3 * font;
-        for (const auto& [line, violation] : footer) {
+        double y = L.H + L.margin + L.line_h - 0.3 * L.font;
+        for (const auto& [line, violation] : L.footer) {
             out += "<text x=\"0\" y=\"" + num(y) + "\" fill=\"" +
                    (violation ? "#c00000" : "#202020") + "\">" + xml_escape(line) + "</text>\n";
-            y += line_h;
+            y += L.line_h;
         }
         out += "</g>\n";
     }
+}
+
+}  // namespace
+
+std::string render_svg(const Instance& inst, const std::vector<std::vector<Point>>& paths,
+                       const std::vector<SvgMark>& marks, const SvgOptions& options) {
+    const Layout L = make_layout(inst, paths, marks, options);
+    std::string out;
+    out.reserve(4096 + static_cast<std::size_t>(L.W) * L.H / 4 + paths.size() * 256);
+    append_map(out, inst.grid, L, options);
+    append_plan(out, inst, paths, L);
+    append_marks(out, marks, L, options);
+    append_agents(out, paths, L, options);
+    append_clock(out, L, options);
+    append_caption(out, L);
     out += "</svg>\n";
     return out;
 }
