@@ -91,43 +91,48 @@ std::vector<std::pair<std::string, std::string>> default_comparisons(
     return out;
 }
 
-ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOptions& options) {
-    ReportOutcome outcome;
-    std::error_code ec;
-    fs::create_directories(options.out_dir, ec);
-    if (ec) throw InputError(options.out_dir.string(), 0, "cannot create folder: " + ec.message());
+namespace {
 
-    // map -> solver -> k -> stats
+// What the report is made of: per map, per solver, per k, the runs and how they went.
+struct Tally {
     std::map<std::string, std::map<std::string, std::map<int, Cellstats>>> by_map;
     std::map<std::string, std::set<int>> ks;
     std::map<std::string, std::set<std::string>> solvers_of;
     int invalid = 0, crashed = 0, errors = 0;
+};
+
+Tally tally(const std::vector<RunRecord>& records) {
+    Tally t;
     for (const RunRecord& r : records) {
-        Cellstats& c = by_map[r.map][r.solver][r.k];
+        Cellstats& c = t.by_map[r.map][r.solver][r.k];
         ++c.runs;
         if (r.solved()) ++c.solved;
         c.runtime_sum += r.runtime_s;
-        ks[r.map].insert(r.k);
-        solvers_of[r.map].insert(r.solver);
-        if (r.valid == "0") ++invalid;
-        if (r.status == "crashed") ++crashed;
-        if (r.status == "error") ++errors;
+        t.ks[r.map].insert(r.k);
+        t.solvers_of[r.map].insert(r.solver);
+        if (r.valid == "0") ++t.invalid;
+        if (r.status == "crashed") ++t.crashed;
+        if (r.status == "error") ++t.errors;
     }
-    const auto comparisons =
-        options.compare.empty() ? default_comparisons(records) : options.compare;
-    // Every file the report writes (gnuplot's included), checked before any is written:
-    // none may be the results it is made from.
-    {
-        std::vector<std::string> written;
-        for (const char* name : {"report.md", "plots.gp", "gnuplot.log"})
-            written.push_back((options.out_dir / name).string());
-        for (const auto& [map, unused] : by_map)
-            for (const char* kind : {".dat", "-success.png", "-runtime.png"})
-                written.push_back((options.out_dir / (stem(map) + kind)).string());
-        refuse_to_overwrite_inputs(written, {options.source});
-    }
+    return t;
+}
 
-    std::ostringstream md;
+// Every file the report writes (gnuplot's included), checked before any is written:
+// none may be the results it is made from.
+void refuse_to_overwrite_results(const Tally& t, const ReportOptions& options) {
+    std::vector<std::string> written;
+    for (const char* name : {"report.md", "plots.gp", "gnuplot.log"})
+        written.push_back((options.out_dir / name).string());
+    for (const auto& [map, unused] : t.by_map)
+        for (const char* kind : {".dat", "-success.png", "-runtime.png"})
+            written.push_back((options.out_dir / (stem(map) + kind)).string());
+    refuse_to_overwrite_inputs(written, {options.source});
+}
+
+// The head of the report: counts of runs, solved, invalid, crashed, and solved per variant.
+void write_summary(std::ostream& md, const std::vector<RunRecord>& records, const Tally& t,
+                   const ReportOptions& options) {
+    const int invalid = t.invalid, crashed = t.crashed, errors = t.errors;
     md << "# Benchmark report\n\n";
     if (!options.source.empty()) md << "Results: `" << options.source << "`, ";
     int solved_total = 0;
@@ -154,155 +159,163 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
             md << "| " << v << " | " << overall[v].first << " | " << overall[v].second << " |\n";
         md << "\n";
     }
+}
 
-    // Every variant side by side with another solver's runs in the same results.
-    {
-        std::set<std::string> present;
-        for (const RunRecord& r : records) present.insert(r.solver);
-        if (present.count(cbsh2rtc_solver_name())) {
-            for (const std::string& v : ordered_solvers(present)) {
-                if (v == cbsh2rtc_solver_name()) continue;
-                md << side_by_side_markdown(compare_solvers(records, cbsh2rtc_solver_name(), v));
-                const std::string name = stem(v) + "-vs-" + stem(cbsh2rtc_solver_name()) + ".csv";
-                refuse_to_overwrite_inputs({(options.out_dir / name).string()}, {options.source});
-                write_text(options.out_dir / name,
-                           side_by_side_csv(records, cbsh2rtc_solver_name(), v));
-                outcome.files.push_back(name);
-                md << "Per instance: [`" << name << "`](" << name
-                   << ") (a = " << cbsh2rtc_solver_name() << ", b = " << v << ").\n\n";
-            }
+// Every variant side by side with another solver's runs in the same results (a section
+// and a per-instance CSV each).
+void write_side_by_side(std::ostream& md, const std::vector<RunRecord>& records,
+                        const ReportOptions& options, ReportOutcome& outcome) {
+    std::set<std::string> present;
+    for (const RunRecord& r : records) present.insert(r.solver);
+    if (present.count(cbsh2rtc_solver_name())) {
+        for (const std::string& v : ordered_solvers(present)) {
+            if (v == cbsh2rtc_solver_name()) continue;
+            md << side_by_side_markdown(compare_solvers(records, cbsh2rtc_solver_name(), v));
+            const std::string name = stem(v) + "-vs-" + stem(cbsh2rtc_solver_name()) + ".csv";
+            refuse_to_overwrite_inputs({(options.out_dir / name).string()}, {options.source});
+            write_text(options.out_dir / name,
+                       side_by_side_csv(records, cbsh2rtc_solver_name(), v));
+            outcome.files.push_back(name);
+            md << "Per instance: [`" << name << "`](" << name << ") (a = " << cbsh2rtc_solver_name()
+               << ", b = " << v << ").\n\n";
         }
     }
+}
 
-    std::ostringstream gp;
-    gp << "# gnuplot script written by hocbs bench report; run: gnuplot plots.gp\n"
-          "set terminal pngcairo size 800,500 noenhanced\n"
-          "set datafile missing \"-\"\n"
-          "set key outside right\n"
-          "set grid\n"
-          "set xlabel \"agents\"\n";
-    for (const auto& [map, per_solver] : by_map) {
-        const std::vector<std::string> solvers = ordered_solvers(solvers_of[map]);
-        const std::string s = stem(map);
-        // Data: k, then success rate (%) and mean runtime (s) per solver.
-        std::ostringstream dat;
-        dat << "# agents";
-        for (const std::string& v : solvers)
-            dat << " \"" << v << " success%\" \"" << v << " runtime_s\"";
-        dat << "\n";
-        for (int k : ks[map]) {
-            dat << k;
-            for (const std::string& v : solvers) {
-                const auto it = per_solver.at(v).find(k);
-                if (it == per_solver.at(v).end() || it->second.runs == 0) {
-                    dat << " - -";
-                } else {
-                    dat << ' ' << fixed(100.0 * it->second.solved / it->second.runs, 2) << ' '
-                        << fixed(it->second.runtime_sum / it->second.runs, 4);
-                }
-            }
-            dat << "\n";
-        }
-        write_text(options.out_dir / (s + ".dat"), dat.str());
-        outcome.files.push_back(s + ".dat");
-        for (int plot = 0; plot < 2; ++plot) {
-            const bool success = plot == 0;
-            gp << "\nset output " << gp_quote(s + (success ? "-success.png" : "-runtime.png"))
-               << "\n";
-            gp << "set title "
-               << gp_quote(map + (success
-                                      ? ": success rate"
-                                      : ": average runtime (unsolved runs count their runtime)"))
-               << "\n";
-            gp << "set ylabel " << gp_quote(success ? "solved (%)" : "runtime (s)") << "\n";
-            gp << (success ? "unset logscale y\nset yrange [0:105]\n"
-                           : "set logscale y\nset autoscale y\n");
-            gp << "plot ";
-            for (std::size_t i = 0; i < solvers.size(); ++i) {
-                gp << (i ? ", \\\n     " : "") << gp_quote(s + ".dat")
-                   << " using 1:" << (success ? 2 + 2 * i : 3 + 2 * i) << " with linespoints title "
-                   << gp_quote(solvers[i]);
-            }
-            gp << "\n";
-        }
-
-        md << "## " << map << "\n\n";
-        md << "![" << map << " success rate](" << s << "-success.png) ![" << map << " runtime]("
-           << s << "-runtime.png)\n\n";
-        md << "Solved / runs:\n\n| agents |";
-        for (const std::string& v : solvers) md << ' ' << v << " |";
-        md << "\n|---:|";
-        for (std::size_t i = 0; i < solvers.size(); ++i) md << "---:|";
-        md << "\n";
-        for (int k : ks[map]) {
-            md << "| " << k << " |";
-            for (const std::string& v : solvers) {
-                const auto it = per_solver.at(v).find(k);
-                if (it == per_solver.at(v).end())
-                    md << " - |";
-                else
-                    md << ' ' << it->second.solved << '/' << it->second.runs << " |";
-            }
-            md << "\n";
-        }
-        md << "| total |";
+// A map's data file: k, then the success rate (%) and mean runtime (s) per solver.
+void write_map_data(const std::string& map,
+                    const std::map<std::string, std::map<int, Cellstats>>& per_solver,
+                    const std::vector<std::string>& solvers, const std::set<int>& ks,
+                    const ReportOptions& options, ReportOutcome& outcome) {
+    const std::string s = stem(map);
+    std::ostringstream dat;
+    dat << "# agents";
+    for (const std::string& v : solvers)
+        dat << " \"" << v << " success%\" \"" << v << " runtime_s\"";
+    dat << "\n";
+    for (int k : ks) {
+        dat << k;
         for (const std::string& v : solvers) {
-            int solved = 0, runs = 0;
-            for (const auto& [k, c] : per_solver.at(v)) {
-                solved += c.solved;
-                runs += c.runs;
+            const auto it = per_solver.at(v).find(k);
+            if (it == per_solver.at(v).end() || it->second.runs == 0) {
+                dat << " - -";
+            } else {
+                dat << ' ' << fixed(100.0 * it->second.solved / it->second.runs, 2) << ' '
+                    << fixed(it->second.runtime_sum / it->second.runs, 4);
             }
-            md << " **" << solved << "/" << runs << "** |";
         }
-        md << "\n\n";
-
-        // Table 1 style: instances (scen, k) solved by both A and B.
-        for (const auto& [a, b] : comparisons) {
-            if (!per_solver.count(a) || !per_solver.count(b)) continue;
-            std::map<std::string, const RunRecord*> solved_a, solved_b;
-            for (const RunRecord& r : records) {
-                if (r.map != map || !r.solved()) continue;
-                const std::string inst = r.scen + "|" + std::to_string(r.k);
-                if (r.solver == a) solved_a[inst] = &r;
-                if (r.solver == b) solved_b[inst] = &r;
-            }
-            struct Acc {
-                int cases = 0;
-                double rt_a = 0, rt_b = 0, n_a = 0, n_b = 0;
-            };
-            std::map<int, Acc> acc;
-            for (const auto& [inst, ra] : solved_a) {
-                const auto it = solved_b.find(inst);
-                if (it == solved_b.end()) continue;
-                Acc& x = acc[ra->k];
-                ++x.cases;
-                x.rt_a += ra->runtime_s;
-                x.rt_b += it->second->runtime_s;
-                x.n_a += static_cast<double>(ra->ct_expanded);
-                x.n_b += static_cast<double>(it->second->ct_expanded);
-            }
-            md << "### " << a << " vs " << b << " (as the paper's Table 1)\n\n";
-            md << "Instances solved by both; average runtime (s) and CT nodes expanded.\n\n";
-            md << "| Agents | Cases | " << a << " Runtime | " << a << " Nodes | " << b
-               << " Runtime | " << b << " Nodes |\n|---:|---:|---:|---:|---:|---:|\n";
-            for (int k : ks[map]) {
-                const auto it = acc.find(k);
-                if (it == acc.end()) {
-                    md << "| " << k << " | 0 | - | - | - | - |\n";
-                    continue;
-                }
-                const Acc& x = it->second;
-                md << "| " << k << " | " << x.cases << " | " << fixed(x.rt_a / x.cases, 3) << " | "
-                   << fixed(x.n_a / x.cases, 2) << " | " << fixed(x.rt_b / x.cases, 3) << " | "
-                   << fixed(x.n_b / x.cases, 2) << " |\n";
-            }
-            md << "\n";
-        }
+        dat << "\n";
     }
-    write_text(options.out_dir / "plots.gp", gp.str());
-    outcome.files.push_back("plots.gp");
+    write_text(options.out_dir / (s + ".dat"), dat.str());
+    outcome.files.push_back(s + ".dat");
+}
 
-    // Render with gnuplot, as a subprocess in out_dir.
+// A map's two plots (success rate, runtime) in the gnuplot script.
+void write_map_plots(std::ostream& gp, const std::string& map,
+                     const std::vector<std::string>& solvers) {
+    const std::string s = stem(map);
+    for (int plot = 0; plot < 2; ++plot) {
+        const bool success = plot == 0;
+        gp << "\nset output " << gp_quote(s + (success ? "-success.png" : "-runtime.png")) << "\n";
+        gp << "set title "
+           << gp_quote(map + (success ? ": success rate"
+                                      : ": average runtime (unsolved runs count their runtime)"))
+           << "\n";
+        gp << "set ylabel " << gp_quote(success ? "solved (%)" : "runtime (s)") << "\n";
+        gp << (success ? "unset logscale y\nset yrange [0:105]\n"
+                       : "set logscale y\nset autoscale y\n");
+        gp << "plot ";
+        for (std::size_t i = 0; i < solvers.size(); ++i) {
+            gp << (i ? ", \\\n     " : "") << gp_quote(s + ".dat")
+               << " using 1:" << (success ? 2 + 2 * i : 3 + 2 * i) << " with linespoints title "
+               << gp_quote(solvers[i]);
+        }
+        gp << "\n";
+    }
+}
+
+// A map's section: its plots and the solved/runs table per k and solver.
+void write_map_tables(std::ostream& md, const std::string& map,
+                      const std::map<std::string, std::map<int, Cellstats>>& per_solver,
+                      const std::vector<std::string>& solvers, const std::set<int>& ks) {
+    const std::string s = stem(map);
+    md << "## " << map << "\n\n";
+    md << "![" << map << " success rate](" << s << "-success.png) ![" << map << " runtime](" << s
+       << "-runtime.png)\n\n";
+    md << "Solved / runs:\n\n| agents |";
+    for (const std::string& v : solvers) md << ' ' << v << " |";
+    md << "\n|---:|";
+    for (std::size_t i = 0; i < solvers.size(); ++i) md << "---:|";
+    md << "\n";
+    for (int k : ks) {
+        md << "| " << k << " |";
+        for (const std::string& v : solvers) {
+            const auto it = per_solver.at(v).find(k);
+            if (it == per_solver.at(v).end())
+                md << " - |";
+            else
+                md << ' ' << it->second.solved << '/' << it->second.runs << " |";
+        }
+        md << "\n";
+    }
+    md << "| total |";
+    for (const std::string& v : solvers) {
+        int solved = 0, runs = 0;
+        for (const auto& [k, c] : per_solver.at(v)) {
+            solved += c.solved;
+            runs += c.runs;
+        }
+        md << " **" << solved << "/" << runs << "** |";
+    }
+    md << "\n\n";
+}
+
+// Table 1 style (the paper's): on one map, the instances (scen, k) solved by both A
+// and B, with their average runtime and CT nodes per k.
+void write_table1(std::ostream& md, const std::vector<RunRecord>& records, const std::string& map,
+                  const std::string& a, const std::string& b, const std::set<int>& ks) {
+    std::map<std::string, const RunRecord*> solved_a, solved_b;
+    for (const RunRecord& r : records) {
+        if (r.map != map || !r.solved()) continue;
+        const std::string inst = r.scen + "|" + std::to_string(r.k);
+        if (r.solver == a) solved_a[inst] = &r;
+        if (r.solver == b) solved_b[inst] = &r;
+    }
+    struct Acc {
+        int cases = 0;
+        double rt_a = 0, rt_b = 0, n_a = 0, n_b = 0;
+    };
+    std::map<int, Acc> acc;
+    for (const auto& [inst, ra] : solved_a) {
+        const auto it = solved_b.find(inst);
+        if (it == solved_b.end()) continue;
+        Acc& x = acc[ra->k];
+        ++x.cases;
+        x.rt_a += ra->runtime_s;
+        x.rt_b += it->second->runtime_s;
+        x.n_a += static_cast<double>(ra->ct_expanded);
+        x.n_b += static_cast<double>(it->second->ct_expanded);
+    }
+    md << "### " << a << " vs " << b << " (as the paper's Table 1)\n\n";
+    md << "Instances solved by both; average runtime (s) and CT nodes expanded.\n\n";
+    md << "| Agents | Cases | " << a << " Runtime | " << a << " Nodes | " << b << " Runtime | " << b
+       << " Nodes |\n|---:|---:|---:|---:|---:|---:|\n";
+    for (int k : ks) {
+        const auto it = acc.find(k);
+        if (it == acc.end()) {
+            md << "| " << k << " | 0 | - | - | - | - |\n";
+            continue;
+        }
+        const Acc& x = it->second;
+        md << "| " << k << " | " << x.cases << " | " << fixed(x.rt_a / x.cases, 3) << " | "
+           << fixed(x.n_a / x.cases, 2) << " | " << fixed(x.rt_b / x.cases, 3) << " | "
+           << fixed(x.n_b / x.cases, 2) << " |\n";
+    }
+    md << "\n";
+}
+
+// Renders the plots with gnuplot, as a subprocess in out_dir (unless asked not to).
+void run_gnuplot(const Tally& t, const ReportOptions& options, ReportOutcome& outcome) {
     if (options.gnuplot.empty()) {
         outcome.note =
             "gnuplot not run (as asked): run `gnuplot plots.gp` in " + options.out_dir.string();
@@ -327,12 +340,49 @@ ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOp
                            (options.out_dir / "gnuplot.log").string();
         } else {
             outcome.plotted = true;
-            for (const auto& [map, unused] : by_map) {
+            for (const auto& [map, unused] : t.by_map) {
                 outcome.files.push_back(stem(map) + "-success.png");
                 outcome.files.push_back(stem(map) + "-runtime.png");
             }
         }
     }
+}
+
+}  // namespace
+
+ReportOutcome write_report(const std::vector<RunRecord>& records, const ReportOptions& options) {
+    ReportOutcome outcome;
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    if (ec) throw InputError(options.out_dir.string(), 0, "cannot create folder: " + ec.message());
+    const Tally t = tally(records);
+    const auto comparisons =
+        options.compare.empty() ? default_comparisons(records) : options.compare;
+    refuse_to_overwrite_results(t, options);
+
+    std::ostringstream md;
+    write_summary(md, records, t, options);
+    write_side_by_side(md, records, options, outcome);
+    std::ostringstream gp;
+    gp << "# gnuplot script written by hocbs bench report; run: gnuplot plots.gp\n"
+          "set terminal pngcairo size 800,500 noenhanced\n"
+          "set datafile missing \"-\"\n"
+          "set key outside right\n"
+          "set grid\n"
+          "set xlabel \"agents\"\n";
+    for (const auto& [map, per_solver] : t.by_map) {
+        const std::vector<std::string> solvers = ordered_solvers(t.solvers_of.at(map));
+        const std::set<int>& ks = t.ks.at(map);
+        write_map_data(map, per_solver, solvers, ks, options, outcome);
+        write_map_plots(gp, map, solvers);
+        write_map_tables(md, map, per_solver, solvers, ks);
+        for (const auto& [a, b] : comparisons)
+            if (per_solver.count(a) && per_solver.count(b))
+                write_table1(md, records, map, a, b, ks);
+    }
+    write_text(options.out_dir / "plots.gp", gp.str());
+    outcome.files.push_back("plots.gp");
+    run_gnuplot(t, options, outcome);
     if (!outcome.plotted) md << "_Plots not rendered: " << outcome.note << "._\n";
     write_text(options.out_dir / "report.md", md.str());
     outcome.files.insert(outcome.files.begin(), "report.md");
