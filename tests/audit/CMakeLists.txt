@@ -81,7 +81,8 @@ hocbs_audit_cli_test("audit solver --json: per-case results a CI job keeps" 0
   COMMAND ${HOCBS} audit solver --cmd "${TOY}/own_timeout.sh ${ARGS}" --count 2 --max-agents 2 --json -q
   STDOUT "\"cases\": \\[.*\"case\": 0,.*\"digest\": \"[0-9a-f]+\",.*\"optimum\": [0-9]+,.*\"outcome\": \"passed\",.*\"runtime_s\": .*\"seed\": 1,.*\"soc\": [0-9]+.*\"instances_per_s\"")
 hocbs_audit_cli_test("audit solver --preset cbsh2rtc: its options, paths and Timeout stats" "0|3"
-  COMMAND env HOCBS=${HOCBS} ${HOCBS} audit solver --preset cbsh2rtc --bin ${AUDIT_DATA}/fake_cbsh2rtc.sh
+  COMMAND env HOCBS=${HOCBS} FAKE_CBSH2RTC_NODE_LIMIT=300 ${HOCBS} audit solver --preset cbsh2rtc
+          --bin ${PROJECT_SOURCE_DIR}/tests/support/fake_cbsh2rtc.sh
           --count 25 --timeout-per-run 2 -q
   STDOUT ": 25 instances: [0-9]+ passed, .* 0 failed")
 hocbs_audit_cli_test("audit solver --preset needs --bin" 2

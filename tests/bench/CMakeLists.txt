@@ -22,7 +22,7 @@ hocbs_bench_test("a suite with a missing benchmark folder exits 2 and says where
   )
 add_test(NAME "bench: --cbsh2rtc runs it side by side, validates its plans and compares (a stand-in)"
          COMMAND ${CMAKE_COMMAND} -DHOCBS=$<TARGET_FILE:hocbs> -DSUITE=${CMAKE_CURRENT_SOURCE_DIR}/data/vs-suite.json
-                 -DFAKE=${CMAKE_CURRENT_SOURCE_DIR}/data/fake_cbsh2rtc.sh -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vs
+                 -DFAKE=${PROJECT_SOURCE_DIR}/tests/support/fake_cbsh2rtc.sh -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/vs_cbsh2rtc.cmake)
 set_tests_properties("bench: --cbsh2rtc runs it side by side, validates its plans and compares (a stand-in)"
                      PROPERTIES TIMEOUT 600)

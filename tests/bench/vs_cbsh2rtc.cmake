@@ -1,5 +1,5 @@
 # hocbs bench --cbsh2rtc end to end, with a stand-in for CBSH2-RTC
-# (data/fake_cbsh2rtc.sh, which solves with hocbs and writes CBSH2-RTC's files).
+# (tests/support/fake_cbsh2rtc.sh, which solves with hocbs and writes CBSH2-RTC's files).
 # Usage: cmake -DHOCBS=exe -DSUITE=smoke.json -DFAKE=fake_cbsh2rtc.sh -DOUT=dir -P vs_cbsh2rtc.cmake
 
 function(run expect_rc)
@@ -19,6 +19,17 @@ function(expect_match text regex what)
   endif()
 endfunction()
 
+# Exactly `count` rows of `csv` match `regex`; their number goes to `n_rows`.
+function(expect_rows csv regex count what)
+  file(STRINGS ${csv} rows REGEX "${regex}")
+  list(LENGTH rows n)
+  if(NOT "${count}" STREQUAL "" AND NOT n EQUAL count)
+    message(FATAL_ERROR "expected ${count} ${what}, got ${n}")
+  endif()
+  set(n_rows ${n} PARENT_SCOPE)
+  set(matching_rows "${rows}" PARENT_SCOPE)
+endfunction()
+
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 set(BENCH ${HOCBS} bench ${SUITE} --variants WDG+hrct --work-dir ${OUT}/work -t 20)
@@ -29,12 +40,9 @@ expect_match("${last_out}" "^[^\n]*\\|WDG\\+hrct\n[^\n]*\\|CBSH2-RTC\n[^\n]*\\|C
 
 # Solved by both, every plan validated, the SOCs agree.
 run(0 ${BENCH} --cbsh2rtc ${FAKE} -o ${OUT}/vs.csv)
-file(STRINGS ${OUT}/vs.csv rows REGEX ",CBSH2-RTC,")
-list(LENGTH rows n)
-if(NOT n EQUAL 4)
-  message(FATAL_ERROR "expected a CBSH2-RTC row per instance (4), got ${n}")
-endif()
-foreach(row IN LISTS rows)
+expect_rows(${OUT}/vs.csv ",CBSH2-RTC," 4 "CBSH2-RTC rows (one per instance)")
+set(n ${n_rows})
+foreach(row IN LISTS matching_rows)
   expect_match("${row}" ",CBSH2-RTC,optimal,1,," "a CBSH2-RTC row")
   expect_match("${row}" ",[1-9][0-9]*,,[^,]*$" "its peak memory (from wait4) and host")
 endforeach()
@@ -49,24 +57,12 @@ endif()
 
 # A wrong SOC claim is caught by the validator: rows with valid 0, exit 1.
 run(1 ${CMAKE_COMMAND} -E env FAKE_CBSH2RTC_MODE=wrong-soc ${BENCH} --cbsh2rtc ${FAKE} -o ${OUT}/wrong.csv)
-file(STRINGS ${OUT}/wrong.csv wrong REGEX ",CBSH2-RTC,optimal,0,")
-list(LENGTH wrong nw)
-if(NOT nw EQUAL n)
-  message(FATAL_ERROR "expected ${n} rejected CBSH2-RTC plans, got ${nw}")
-endif()
+expect_rows(${OUT}/wrong.csv ",CBSH2-RTC,optimal,0," ${n} "rejected CBSH2-RTC plans")
 # No solution at the limit is a timeout; a crash is a crash, with its signal.
 run(0 ${CMAKE_COMMAND} -E env FAKE_CBSH2RTC_MODE=timeout ${BENCH} --cbsh2rtc ${FAKE} -o ${OUT}/timeout.csv)
-file(STRINGS ${OUT}/timeout.csv timeouts REGEX ",CBSH2-RTC,timeout,,")
-list(LENGTH timeouts nt)
-if(NOT nt EQUAL n)
-  message(FATAL_ERROR "expected ${n} CBSH2-RTC timeouts, got ${nt}")
-endif()
+expect_rows(${OUT}/timeout.csv ",CBSH2-RTC,timeout,," ${n} "CBSH2-RTC timeouts")
 run(1 ${CMAKE_COMMAND} -E env FAKE_CBSH2RTC_MODE=segv ${BENCH} --cbsh2rtc ${FAKE} -o ${OUT}/segv.csv)
-file(STRINGS ${OUT}/segv.csv crashes REGEX ",CBSH2-RTC,crashed,.*killed by signal 11")
-list(LENGTH crashes nc)
-if(NOT nc EQUAL n)
-  message(FATAL_ERROR "expected ${n} CBSH2-RTC crashes, got ${nc}")
-endif()
+expect_rows(${OUT}/segv.csv ",CBSH2-RTC,crashed,.*killed by signal 11" ${n} "CBSH2-RTC crashes")
 
 # A program that is not there: exit 2 before any run.
 run(2 ${BENCH} --cbsh2rtc ${OUT}/no-such-cbs -o ${OUT}/none.csv)

@@ -2,6 +2,8 @@
 // agent parked on the goal another must cross) and rectangle conflicts in open rooms,
 // asserting that the reasoning fired, what its split contains, and that the SOC equals
 // the independent oracle's.
+#include <array>
+
 #include <catch2/catch.hpp>
 
 #include "audit/tiny_generators.hpp"
@@ -98,6 +100,25 @@ TEST_CASE("target: the length constraints bind the low level and every other age
     CHECK(path_cost(*p1, around.goals[1]) == 6);
 }
 
+namespace {
+
+// Each child of a two-agent split, replanned under its constraints: its agent has a
+// path, not its current one, costing raise[agent] more.
+void check_rectangle_children(const Instance& inst, const test::Root& r, const Split& split,
+                              const std::array<int, 2>& raise) {
+    for (const std::vector<Constraint>& child : split.children) {
+        const int agent = child.front().agent;
+        INFO("the child constraining agent " << agent);
+        const std::optional<Path> p = r.ctx->plan(*r.node, agent, child);
+        REQUIRE(p);
+        CHECK(*p != r.node->path(agent));
+        CHECK(path_cost(*p, inst.goals[agent]) ==
+              path_cost(r.node->path(agent), inst.goals[agent]) + raise.at(agent));
+    }
+}
+
+}  // namespace
+
 TEST_CASE("rectangle: two agents crossing an open room in step") {
     const Instance inst = open_room_rectangle();
     const auto r = classified_root(inst, "ICBS+r");
@@ -117,13 +138,7 @@ TEST_CASE("rectangle: two agents crossing an open room in step") {
         const Split split = split_rectangle(*rect);
         REQUIRE(split.children.size() == 2);
         // Each child forbids its agent's current path and raises its cost by one.
-        for (int child = 0; child < 2; ++child) {
-            const int agent = split.children[child].front().agent;
-            const std::optional<Path> p = r->ctx->plan(*r->node, agent, split.children[child]);
-            REQUIRE(p);
-            CHECK(path_cost(*p, inst.goals[agent]) ==
-                  path_cost(r->node->path(agent), inst.goals[agent]) + 1);
-        }
+        check_rectangle_children(inst, *r, split, {1, 1});
     }
     CHECK(found);
 }
@@ -166,14 +181,7 @@ TEST_CASE(
     const Split split = split_rectangle(*rect);
     REQUIRE(split.children.size() == 2);
     // Both children forbid their agent's current path; a1's raises its cost, a2's not.
-    for (int child = 0; child < 2; ++child) {
-        const int agent = split.children[child].front().agent;
-        const std::optional<Path> p = r->ctx->plan(*r->node, agent, split.children[child]);
-        REQUIRE(p);
-        CHECK(*p != r->node->path(agent));
-        CHECK(path_cost(*p, inst.goals[agent]) ==
-              path_cost(r->node->path(agent), inst.goals[agent]) + (agent == 0 ? 1 : 0));
-    }
+    check_rectangle_children(inst, *r, split, {1, 0});
     const auto cardinal_only = with_paths("ICBS+r!rect-cardinal");
     REQUIRE(!cardinal_only->node->conflicts.empty());
     for (const Conflict& c : cardinal_only->node->conflicts)
