@@ -84,8 +84,26 @@ function(hocbs_add_test_suite name)
   else()
     set(_label unit)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900
-    ENVIRONMENT "RC_PARAMS=${HOCBS_RC_ENV}" SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS ${_label})
+  # Test cases tagged [slow] (the longest, 10 s or more under ASan) are labelled
+  # "unit-slow" or "property-slow" instead (one label: Catch's discovery cannot give a
+  # test two), which `-L property` still selects and `-LE slow` (--fast) leaves out.
+  # ("~[.]": a test spec of exclusions alone would also select the hidden [.] cases.)
+  set(_slow FALSE)
+  foreach(_src IN LISTS ARGN)
+    file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${_src} _text)
+    if(_text MATCHES "\\[slow\\]")
+      set(_slow TRUE)
+    endif()
+  endforeach()
+  set(_props TIMEOUT 900 ENVIRONMENT "RC_PARAMS=${HOCBS_RC_ENV}" SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  if(_slow)
+    catch_discover_tests(${name} TEST_SPEC "~[slow]~[.]" TEST_PREFIX "${name}: "
+      PROPERTIES ${_props} LABELS ${_label})
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}: "
+      PROPERTIES ${_props} LABELS ${_label}-slow)
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES ${_props} LABELS ${_label})
+  endif()
 endfunction()
 
 hocbs_add_test_suite(core_tests core/grid_test.cpp core/plan_test.cpp core/feasibility_test.cpp)

@@ -210,4 +210,11 @@ foreach(kind "random --width 10 --height 10 --obstacles 0.2" "empty --width 7 --
     STDOUT "CLEAN: 25 seeds: 25 clean")
 endforeach()
 
-hocbs_label_cli_tests()
+hocbs_label_cli_tests(SLOW
+  "audit cli: audit solver --keep-going: one shrunk counterexample per failure class"
+  "audit cli: audit solver catches a solver that ignores conflicts, small counterexample"
+  "audit cli: audit generator: hocbs gen empty is clean and deterministic"
+  "audit cli: audit generator: hocbs gen random is clean and deterministic"
+  "audit cli: audit generator: hocbs gen corridor is clean and deterministic"
+  "audit cli: audit generator: hocbs gen warehouse is clean and deterministic"
+)

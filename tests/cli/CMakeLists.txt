@@ -52,6 +52,9 @@ foreach(group ${HOCBS_HOSTILE_GROUPS})
 endforeach()
 
 hocbs_label_cli_tests(SLOW
+  "hostile: text"
+  "hostile: special-files"
+  "hostile: overwrite"
   "hostile: limits"
   "hostile: faults"
   "hostile: numbers (1/4)"

@@ -369,7 +369,8 @@ bool full_sweep() {
 }  // namespace
 
 TEST_CASE(
-    "feasibility: placements on small maps agree with the oracle, and so do the reachable sets") {
+    "feasibility: placements on small maps agree with the oracle, and so do the reachable sets",
+    "[slow]") {
     // The oracle solves each placement on its own (an infeasible one exhausts the joint
     // states), so this sweep is capped: every placement of 2 agents on every map, of 3
     // agents on the maps of up to 6 cells, of 4 on those of up to 5, and every dense one

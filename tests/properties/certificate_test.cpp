@@ -41,7 +41,8 @@ std::optional<long long> optimum_of(const Instance& inst, bool& decided) {
 
 }  // namespace
 
-TEST_CASE("certificates: every variant's certificate verifies, with the oracle's optimum") {
+TEST_CASE("certificates: every variant's certificate verifies, with the oracle's optimum",
+          "[slow]") {
     rc::prop("certified answers on tiny instances", [] {
         const Instance inst = (*any_tiny_instance()).instance;
         bool decided = false;
@@ -95,7 +96,8 @@ TEST_CASE(
     });
 }
 
-TEST_CASE("certificates: an unsafe reproduction's wrong optimum is rejected by the checker") {
+TEST_CASE("certificates: an unsafe reproduction's wrong optimum is rejected by the checker",
+          "[slow]") {
     // Every unsafe reproduction on seeded tiny instances: where it answers a wrong
     // optimum, its certificate must be rejected; wherever it used its unsafe rule, too.
     for (const char* variant :

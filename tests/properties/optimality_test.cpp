@@ -182,7 +182,8 @@ std::vector<std::string> half_of_the_variants(int which) {
 }  // namespace
 
 TEST_CASE(
-    "properties: every variant is optimal on corridors with pockets (vs the oracle), first half") {
+    "properties: every variant is optimal on corridors with pockets (vs the oracle), first half",
+    "[slow]") {
     auto counts = std::make_shared<SolvedCounts>();
     rc::prop("corridors with side pockets",
              optimality_property(half_of_the_variants(0), test::corridor_with_pockets(), 2000,
@@ -191,7 +192,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "properties: every variant is optimal on corridors with pockets (vs the oracle), second half") {
+    "properties: every variant is optimal on corridors with pockets (vs the oracle), second half",
+    "[slow]") {
     auto counts = std::make_shared<SolvedCounts>();
     rc::prop("corridors with side pockets",
              optimality_property(half_of_the_variants(1), test::corridor_with_pockets(), 2000,

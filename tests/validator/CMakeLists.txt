@@ -22,10 +22,17 @@ add_executable(validator-tests
 target_link_libraries(validator-tests PRIVATE mapfv Catch2::Catch2WithMain rapidcheck
                       rapidcheck_catch)
 target_compile_definitions(validator-tests PRIVATE MAPFV_TEST_DATA="${MAPFV_TEST_DATA}")
-catch_discover_tests(validator-tests
-  TEST_PREFIX "validator."
-  PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS=${HOCBS_BENCHMARKS_DIR}" LABELS unit
-             SKIP_REGULAR_EXPRESSION "SKIPPED:")
+# The cases tagged [slow] are labelled "unit-slow" (scripts/test --fast leaves them out).
+foreach(spec "~[slow]~[.]" "[slow]")
+  set(labels unit)
+  if(spec STREQUAL "[slow]")
+    set(labels unit-slow)
+  endif()
+  catch_discover_tests(validator-tests TEST_SPEC "${spec}"
+    TEST_PREFIX "validator."
+    PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS=${HOCBS_BENCHMARKS_DIR}" LABELS ${labels}
+               SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endforeach()
 
 # The generator of the speed benchmark (scripts/bench-validator), also smoke-tested.
 add_executable(validator-bench-gen bench_gen.cpp)

@@ -85,7 +85,7 @@ TEST_CASE("certify cover: exact minimum equals brute force", "[certify][cover]")
     }
 }
 
-TEST_CASE("certify cover: the LP bound on larger graphs", "[certify][cover]") {
+TEST_CASE("certify cover: the LP bound on larger graphs", "[certify][cover][slow]") {
     std::mt19937 rng(7);
     for (int iter = 0; iter < 60; ++iter) {
         const int n = 20 + static_cast<int>(rng() % 60);

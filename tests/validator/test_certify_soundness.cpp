@@ -288,7 +288,7 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
 }  // namespace
 
 TEST_CASE("certify soundness: random trees of accepted splits never prove more than the optimum",
-          "[certify][soundness]") {
+          "[certify][soundness][slow]") {
     std::mt19937 rng(31337);
     int checked = 0, feasible = 0;
     std::vector<int> used(11, 0);
