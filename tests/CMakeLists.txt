@@ -154,5 +154,6 @@ add_subdirectory(audit)
 add_subdirectory(render)
 add_subdirectory(layers)
 add_subdirectory(format)
+add_subdirectory(install)
 
 hocbs_label_cli_tests()
