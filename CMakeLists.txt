@@ -31,6 +31,10 @@ if(HOCBS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Executables not position-independent: an instrumented PIE program spends most of
+  # its start relocating ASan's metadata (`hocbs --help` took 0.34 s as a PIE, 0.13 s
+  # without), and the CLI tests start the programs thousands of times.
+  add_link_options($<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
 
 include(GNUInstallDirs)
