@@ -28,11 +28,6 @@ struct GeneratorCliOptions {
     bool json = false, quiet = false;
 };
 
-int bad(const std::string& message) {
-    std::cerr << "hocbs: " << message << '\n';
-    return kExitBadInput;
-}
-
 // "A..B" with 0 <= A <= B < 2^63 and at most 10^6 seeds.
 bool parse_seeds(const std::string& text, std::uint64_t& a, std::uint64_t& b) {
     const auto dots = text.find("..");
@@ -49,7 +44,7 @@ int run(const GeneratorCliOptions& opt) {
     audit::GeneratorAuditOptions o;
     o.command_template = opt.cmd;
     if (!parse_seeds(opt.seeds, o.first_seed, o.last_seed))
-        return bad(
+        return bad_input(
             "--seeds: expected A..B, whole numbers with A <= B and at most 1000000 seeds, got '" +
             opt.seeds + "'");
     o.agents = opt.agents;
@@ -58,7 +53,7 @@ int run(const GeneratorCliOptions& opt) {
     if (opt.expect == "solvable")
         o.expect.solvable = true;
     else if (opt.expect != "any")
-        return bad("--expect: expected solvable or any, got '" + opt.expect + "'");
+        return bad_input("--expect: expected solvable or any, got '" + opt.expect + "'");
     if (!opt.size.empty()) {
         const auto x = opt.size.find('x');
         const std::string w = x == std::string::npos ? "" : opt.size.substr(0, x);
@@ -66,8 +61,8 @@ int run(const GeneratorCliOptions& opt) {
         const WholeRange side{1, 65536, "cells"};
         if (x == std::string::npos || !check_whole(w, side).empty() ||
             !check_whole(h, side).empty())
-            return bad("--expect-size: expected WxH with 1 <= W, H <= 65536, got '" + opt.size +
-                       "'");
+            return bad_input("--expect-size: expected WxH with 1 <= W, H <= 65536, got '" +
+                             opt.size + "'");
         o.expect.size = {std::stoi(w), std::stoi(h)};
     }
     if (opt.expect_agents > 0) o.expect.agents = opt.expect_agents;
@@ -78,8 +73,9 @@ int run(const GeneratorCliOptions& opt) {
         if (!check_real(r, ratio).empty() ||
             (colon != std::string::npos &&
              !check_real(opt.obstacles.substr(colon + 1), ratio).empty()))
-            return bad("--expect-obstacles: expected R or R:TOLERANCE, numbers from 0 to 1, got '" +
-                       opt.obstacles + "'");
+            return bad_input(
+                "--expect-obstacles: expected R or R:TOLERANCE, numbers from 0 to 1, got '" +
+                opt.obstacles + "'");
         o.expect.obstacles = std::stod(r);
         if (colon != std::string::npos)
             o.expect.obstacle_tolerance = std::stod(opt.obstacles.substr(colon + 1));
@@ -87,12 +83,12 @@ int run(const GeneratorCliOptions& opt) {
     try {
         audit::check_generator_template(o.command_template, o.agents);
     } catch (const std::invalid_argument& e) {
-        return bad(std::string("--cmd: ") + e.what());
+        return bad_input(std::string("--cmd: ") + e.what());
     }
     if (!opt.keep.empty()) o.keep_dir = opt.keep;
     std::string pattern = (fs::temp_directory_path() / "hocbs-genaudit-XXXXXX").string();
     if (::mkdtemp(pattern.data()) == nullptr)
-        return bad(pattern + ": cannot create a work directory");
+        return bad_input(pattern + ": cannot create a work directory");
     o.work_dir = pattern;
     struct Cleanup {
         fs::path dir;

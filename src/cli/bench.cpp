@@ -457,11 +457,9 @@ Action add_bench(CLI::App& app) {
             }
             return run_suite(*o);
         } catch (const fs::filesystem_error& e) {
-            std::cerr << "hocbs: " << e.what() << '\n';
-            return kExitBadInput;
+            return bad_input(e.what());
         } catch (const std::invalid_argument& e) {
-            std::cerr << "hocbs: " << e.what() << '\n';
-            return kExitBadInput;
+            return bad_input(e.what());
         }
     };
 }
