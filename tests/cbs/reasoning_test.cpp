@@ -34,6 +34,15 @@ Result solve_checked(const Instance& inst, const std::string& variant) {
     return r;
 }
 
+// Solves with the variant (solve_checked: a valid plan), which must reach `opt`.
+Result solve_to_optimum(const Instance& inst, const char* variant, long long opt) {
+    INFO(variant);
+    Result res = solve_checked(inst, variant);
+    REQUIRE(res.status == SolveStatus::kOptimal);
+    CHECK(res.soc == opt);
+    return res;
+}
+
 long long oracle_soc(const Instance& inst) {
     const mapfv::OracleResult oracle = mapfv::solve_optimal(test::to_mapfv(inst));
     REQUIRE(oracle.status == mapfv::OracleStatus::optimal);
@@ -64,9 +73,7 @@ TEST_CASE("target: an agent parked on the goal another must cross") {
 
     for (const char* v : {"ICBS+t", "WDG+t", "WDG+rct", "WDG+hrct"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == oracle_soc(inst));
+        const Result res = solve_to_optimum(inst, v, oracle_soc(inst));
         CHECK(res.stats.reasoning_found[static_cast<int>(ConflictKind::kTarget)] > 0);
         CHECK(res.stats.splits.count("target") == 1);
     }
@@ -188,9 +195,7 @@ TEST_CASE(
         CHECK(c.kind != ConflictKind::kRectangle);
     for (const char* v : {"ICBS+r", "ICBS+r!rect-cardinal", "WDG+hrct", "WDG+r!rect-late"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == oracle_soc(inst));
+        solve_to_optimum(inst, v, oracle_soc(inst));
     }
 }
 
@@ -201,9 +206,7 @@ TEST_CASE("rectangle: +r reaches the optimum with far fewer CT nodes in open roo
     const Result plain = solve_checked(inst, "ICBS");
     for (const char* v : {"ICBS+r", "CG+r", "WDG+r", "WDG+hr", "WDG+hrct"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == opt);
+        const Result res = solve_to_optimum(inst, v, opt);
         CHECK(res.stats.splits.count("rectangle") == 1);
         CHECK(res.stats.ct_expanded < plain.stats.ct_expanded);
     }
@@ -314,9 +317,7 @@ TEST_CASE("rectangle: detour instances reach the optimum under every rectangle v
     for (const char* v :
          {"ICBS+r", "WDG+r", "WDG+hrct", "ICBS+r!rect-late", "WDG+hrct!rect-late"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == opt);
+        solve_to_optimum(inst, v, opt);
     }
 }
 
@@ -353,9 +354,7 @@ TEST_CASE("corridor: two agents crossing a one-cell-wide corridor in opposite di
     const Result plain = solve_checked(inst, "ICBS");
     for (const char* v : {"ICBS+c", "WDG+c", "WDG+rct", "WDG+hrct"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == opt);
+        const Result res = solve_to_optimum(inst, v, opt);
         CHECK(res.stats.splits.count("corridor") == 1);
         CHECK(res.stats.ct_expanded < plain.stats.ct_expanded);
     }
@@ -392,9 +391,7 @@ TEST_CASE("corridor: a goal inside the corridor (target corridor)") {
     CHECK(opt == 23);
     for (const char* v : {"ICBS+c", "ICBS+ct", "WDG+rct", "WDG+hrct"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == opt);
+        const Result res = solve_to_optimum(inst, v, opt);
         CHECK(res.stats.splits.count("target_corridor") == 1);
     }
     // Without corridor reasoning the same instance takes many more nodes.
@@ -446,9 +443,7 @@ TEST_CASE("corridor: a corridor with a way around is split only up to the detour
     const long long opt = oracle_soc(inst);
     for (const char* v : {"ICBS+c", "WDG+rct"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == opt);
+        solve_to_optimum(inst, v, opt);
     }
 }
 
@@ -466,9 +461,7 @@ TEST_CASE("corridor: agents that start inside the corridor (start corridors)") {
     const long long opt = oracle_soc(inst);
     for (const char* v : {"ICBS+c", "WDG+rct", "WDG+hrct"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == opt);
+        const Result res = solve_to_optimum(inst, v, opt);
         CHECK(res.stats.splits.count("corridor") == 1);
     }
     // Both inside but already past each other (a0 right of a1, a0 heading right, a1
@@ -517,9 +510,7 @@ TEST_CASE("corridor: two agents meeting head-on in the open (pseudo-corridor)") 
     CHECK(opt == 14);
     for (const char* v : {"ICBS+c", "WDG+c", "WDG+rct", "WDG+hrct"}) {
         INFO(v);
-        const Result res = solve_checked(inst, v);
-        REQUIRE(res.status == SolveStatus::kOptimal);
-        CHECK(res.soc == opt);
+        const Result res = solve_to_optimum(inst, v, opt);
         CHECK(res.stats.splits.count("pseudo_corridor") >= 1);
     }
     const Result plain = solve_checked(inst, "ICBS+c!no-pseudo");
