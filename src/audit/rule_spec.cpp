@@ -71,22 +71,9 @@ ConstraintPattern parse_pattern(const std::string& text, const std::string& wher
 }  // namespace
 
 std::string to_paper_notation(const ConstraintPattern& p) {
-    auto cell = [](CellSymbol c) {
-        switch (c) {
-            case CellSymbol::kU:
-                return "u";
-            case CellSymbol::kV:
-                return "v";
-            case CellSymbol::kVPre:
-                return "v_pre";
-            case CellSymbol::kVPost:
-                return "v_post";
-        }
-        return "?";
-    };
     std::string out =
-        std::string("<") + (p.agent == AgentSymbol::kAi ? "a_i" : "a_j") + ", " + cell(p.at);
-    if (p.kind == ConstraintKind::kEdge) out += std::string(", ") + cell(p.to);
+        std::string("<") + (p.agent == AgentSymbol::kAi ? "a_i" : "a_j") + ", " + to_string(p.at);
+    if (p.kind == ConstraintKind::kEdge) out += std::string(", ") + to_string(p.to);
     return out + (p.dt == 0 ? ", t>" : ", t+1>");
 }
 

@@ -21,7 +21,9 @@ Cell resolve(CellSymbol s, const SplitBinding& b) {
     return kNoCell;
 }
 
-const char* symbol_name(CellSymbol s) {
+}  // namespace
+
+const char* to_string(CellSymbol s) {
     switch (s) {
         case CellSymbol::kU:
             return "u";
@@ -34,8 +36,6 @@ const char* symbol_name(CellSymbol s) {
     }
     return "?";
 }
-
-}  // namespace
 
 std::vector<std::vector<Constraint>> instantiate(const SplitRule& rule, const SplitBinding& b) {
     std::vector<std::vector<Constraint>> children;
@@ -68,10 +68,10 @@ std::string describe(const SplitRule& rule) {
             const std::string t = p.dt == 0 ? "t" : "t+" + std::to_string(p.dt);
             if (j) out += ", ";
             if (p.kind == ConstraintKind::kVertex)
-                out += "vertex(" + agent + ", " + symbol_name(p.at) + ", " + t + ")";
+                out += "vertex(" + agent + ", " + to_string(p.at) + ", " + t + ")";
             else
-                out += "edge(" + agent + ", " + symbol_name(p.at) + " -> " + symbol_name(p.to) +
-                       ", " + t + ")";
+                out += "edge(" + agent + ", " + to_string(p.at) + " -> " + to_string(p.to) + ", " +
+                       t + ")";
         }
         out += "}";
     }

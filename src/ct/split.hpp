@@ -16,6 +16,8 @@ namespace hocbs {
 
 enum class AgentSymbol : std::uint8_t { kAi, kAj };
 enum class CellSymbol : std::uint8_t { kU, kV, kVPre, kVPost };
+// "u", "v", "v_pre", "v_post": the symbols as the paper writes them.
+const char* to_string(CellSymbol s);
 
 // vertex(agent, at, t + dt) or edge(agent, at -> to, t + dt).
 struct ConstraintPattern {
