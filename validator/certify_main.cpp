@@ -10,6 +10,7 @@
 
 #include "mapfv/certify.hpp"
 #include "mapfv/input_error.hpp"
+#include "whole_number_option.hpp"
 
 namespace {
 
@@ -22,26 +23,6 @@ struct Args {
     std::string blocked;
     mapfv::cert::CertifyOptions options;
 };
-
-// A whole-number option in [min, max], checked on its text (mapf-validate's rule: no
-// wraparound of "-1", no clamping of 10^23).
-CLI::Validator whole_in(std::uint64_t min, std::uint64_t max, const std::string& unit) {
-    const std::string words =
-        "a whole number of " + unit + " from " + std::to_string(min) + " to " + std::to_string(max);
-    return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            std::string_view s = text;
-            while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-            while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-            if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-            std::uint64_t v = 0;
-            const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-            const bool ok = !s.empty() && ec == std::errc() && ptr == s.data() + s.size() &&
-                            v >= min && v <= max;
-            return ok ? "" : "expected " + words + ", got '" + text.substr(0, 40) + "'";
-        },
-        "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-}
 
 void print_stats(std::ostream& out, const mapfv::cert::CertifyStats& s, double seconds) {
     out << "stats: " << s.trees << " trees, " << s.nodes << " nodes (" << s.frontier
@@ -68,7 +49,7 @@ int main(int argc, char** argv) {
         ->required();
     app.add_option("-k,--agents", args.k, "number of agents")
         ->required()
-        ->check(whole_in(1, 10'000'000, "agents"));
+        ->check(mapfv::cli::whole_in(1, 10'000'000, "agents"));
     app.add_option("certificate", args.certificate, "the certificate (JSON Lines)")->required();
     app.add_flag("--json", args.json, "print the verdict as one JSON object");
     app.add_flag("--stats", args.stats, "also print what the check computed, and its time");
@@ -83,15 +64,15 @@ int main(int argc, char** argv) {
         });
     app.add_option("--max-time", args.options.max_time,
                    "refuse certificates whose constraints name later times")
-        ->check(whole_in(1, std::uint64_t{1} << 30, "time steps"))
+        ->check(mapfv::cli::whole_in(1, std::uint64_t{1} << 30, "time steps"))
         ->capture_default_str();
     app.add_option("--max-work", args.options.max_work,
                    "refuse certificates needing more work units in total")
-        ->check(whole_in(1, std::uint64_t{1} << 50, "work units"))
+        ->check(mapfv::cli::whole_in(1, std::uint64_t{1} << 50, "work units"))
         ->capture_default_str();
     app.add_option("--max-search-work", args.options.max_work_per_search,
                    "refuse certificates needing more work units for one search, MDD or pair test")
-        ->check(whole_in(1, std::uint64_t{1} << 50, "work units"))
+        ->check(mapfv::cli::whole_in(1, std::uint64_t{1} << 50, "work units"))
         ->capture_default_str();
     app.failure_message([](const CLI::App*, const CLI::Error& e) {
         return "mapf-certify: " + std::string(e.what()) + " (see --help)\n";

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "mapfv/mapfv.hpp"
+#include "whole_number_option.hpp"
 
 namespace {
 
@@ -30,27 +31,6 @@ struct Args {
     std::uint64_t oracle_max_states = mapfv::OracleOptions{}.max_joint_states;
     std::uint64_t oracle_max_expansions = mapfv::OracleOptions{}.max_expansions;
 };
-
-// A whole-number option in [min, max]: checked on the text, before CLI11 converts it,
-// so "-1" never wraps around and 10^23 never clamps. (hocbs has its own copy of this
-// rule in src/cli/numbers.cpp; the validator shares no code with the solver.)
-CLI::Validator whole_in(std::uint64_t min, std::uint64_t max, const std::string& unit) {
-    const std::string words = "a whole number" + (unit.empty() ? "" : " of " + unit) + " from " +
-                              std::to_string(min) + " to " + std::to_string(max);
-    return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            std::string_view s = text;
-            while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-            while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-            if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-            std::uint64_t v = 0;
-            const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-            const bool ok = !s.empty() && ec == std::errc() && ptr == s.data() + s.size() &&
-                            v >= min && v <= max;
-            return ok ? "" : "expected " + words + ", got '" + text.substr(0, 40) + "'";
-        },
-        "INT in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -151,7 +131,7 @@ int main(int argc, char** argv) {
     app.add_option("-a,--scen", args.scen, "MovingAI .scen file (the first k rows are the agents)")
         ->required();
     app.add_option("-k,--agents", args.k, "number of agents (default: every row of the scenario)")
-        ->check(whole_in(1, 10'000'000, "agents"));
+        ->check(mapfv::cli::whole_in(1, 10'000'000, "agents"));
     app.add_option("plan", args.plan, "the plan file")->required();
     app.add_option("--format", args.format, "plan format (default: detected from the content)")
         ->check(CLI::IsMember({"auto", "json", "lacam", "cbsh", "tracker"}));
@@ -170,9 +150,9 @@ int main(int argc, char** argv) {
             return "";
         });
     app.add_option("--claimed-soc", args.claimed_soc, "the SOC the plan should have")
-        ->check(whole_in(0, std::uint64_t{1} << 62, "time steps"));
+        ->check(mapfv::cli::whole_in(0, std::uint64_t{1} << 62, "time steps"));
     app.add_option("--claimed-makespan", args.claimed_makespan, "the makespan the plan should have")
-        ->check(whole_in(0, std::uint64_t{1} << 62, "time steps"));
+        ->check(mapfv::cli::whole_in(0, std::uint64_t{1} << 62, "time steps"));
     app.add_flag("--forbid-following", args.forbid_following,
                  "report `following`: an agent entering a cell another one leaves in the same "
                  "step (implies --forbid-rotations)");
@@ -187,11 +167,11 @@ int main(int argc, char** argv) {
                  "instances only)");
     app.add_option("--oracle-max-states", args.oracle_max_states,
                    "refuse --optimal when (passable cells + 1)^agents exceeds this")
-        ->check(whole_in(1, std::uint64_t{1} << 40, "joint states"))
+        ->check(mapfv::cli::whole_in(1, std::uint64_t{1} << 40, "joint states"))
         ->capture_default_str();
     app.add_option("--oracle-max-expansions", args.oracle_max_expansions,
                    "give up --optimal after this many expanded joint states")
-        ->check(whole_in(1, std::uint64_t{1} << 40, "joint states"))
+        ->check(mapfv::cli::whole_in(1, std::uint64_t{1} << 40, "joint states"))
         ->capture_default_str();
     app.add_flag("--timing", args.timing,
                  "print read and check times, and agent-steps per second, to stderr");
