@@ -50,9 +50,10 @@ if(HOCBS_BUILD_TESTS AND BUILD_TESTING)
 endif()
 
 # libFuzzer binaries: clang only. They link instrumented copies of the two libraries
-# (coverage + ASan + UBSan), built from the real targets' source lists without the
-# benchmark runner (no harness needs it), so that the real targets stay as configured
-# and only what the harnesses use is compiled.
+# (coverage + ASan + UBSan), built from the source lists of the layers the harnesses use
+# (core and gen; the solver, process and audit layers; not bench, render or convert),
+# so that the real targets stay as configured and only what the harnesses use is
+# compiled.
 if(HOCBS_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(WARNING "HOCBS_BUILD_FUZZ needs clang (e.g. CXX=clang++-14); "
