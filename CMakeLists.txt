@@ -10,6 +10,7 @@ option(HOCBS_BUILD_FUZZ "Build libFuzzer harnesses (needs clang-14)" OFF)
 option(HOCBS_SANITIZE "Build everything with ASan and UBSan" OFF)
 option(HOCBS_WERROR "Treat compiler warnings as errors" OFF)
 option(HOCBS_BUILD_PROOFS "Check the Coq proofs in proofs/ as a test (needs coqc)" ON)
+option(HOCBS_UNITY_BUILD "Compile each target's sources in batches of 6 (unity build)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +18,15 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Unity build: a batch compiles the heavy headers (CLI11, nlohmann/json, Catch2) once
+# instead of once per file; the test build's compile time falls by about 40 %
+# (docs/testing.md). Names in anonymous namespaces must then be unique across the
+# files of a target; -DHOCBS_UNITY_BUILD=OFF compiles file by file.
+if(HOCBS_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 6)
 endif()
 
 add_compile_options(-Wall -Wextra)

@@ -25,10 +25,6 @@ using nlohmann::json;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const std::string& where, const std::string& msg) {
-    throw InputError(file, 0, where + ": " + msg);
-}
-
 bool has_glob(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
 
 std::string missing_data_hint(const fs::path& root) {
@@ -135,14 +131,15 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                                         why + "): skipped");
                 continue;
             }
-            fail(file, "variants",
-                 "variant '" + v + "' is not available in this build: " + why + " (the table: " +
-                     known_list() + "; pass --skip-unavailable to run the others)");
+            suite_error(file, "variants",
+                        "variant '" + v + "' is not available in this build: " + why +
+                            " (the table: " + known_list() +
+                            "; pass --skip-unavailable to run the others)");
         }
         variants.push_back(config->name());
     }
     if (variants.empty())
-        fail(file, "variants", "no variant of this suite is available in this build");
+        suite_error(file, "variants", "no variant of this suite is available in this build");
 
     const fs::path suite_dir = fs::path(file).parent_path();
     const double time_limit =
@@ -187,8 +184,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
             std::error_code ec;
             fs::create_directories(dir, ec);
             if (ec)
-                fail(file, e.where,
-                     "cannot create the work folder " + dir.string() + ": " + ec.message());
+                suite_error(file, e.where,
+                            "cannot create the work folder " + dir.string() + ": " + ec.message());
             const int kmax = *std::max_element(e.agents.begin(), e.agents.end());
             std::vector<std::uint64_t> seeds = e.seeds;
             if (opts.max_instances > 0 && static_cast<int>(seeds.size()) > opts.max_instances)
@@ -201,8 +198,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                 try {
                     inst = generate_instance(e.generate, p, seed, &name);
                 } catch (const std::invalid_argument& ex) {
-                    fail(file, e.where,
-                         std::string(ex.what()) + " (seed " + std::to_string(seed) + ")");
+                    suite_error(file, e.where,
+                                std::string(ex.what()) + " (seed " + std::to_string(seed) + ")");
                 }
                 const fs::path map_path = dir / (name + ".map");
                 const fs::path scen_path = dir / (name + ".scen");
@@ -216,10 +213,10 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
         const fs::path root = e.base == "suite" ? suite_dir : opts.benchmarks_root;
         const std::string hint = e.base == "suite" ? std::string() : missing_data_hint(root);
         if (e.base != "suite" && !fs::is_directory(root))
-            fail(file, e.where, "the benchmark folder does not exist" + hint);
+            suite_error(file, e.where, "the benchmark folder does not exist" + hint);
         const fs::path map_path = root / e.map;
         if (!fs::is_regular_file(map_path))
-            fail(file, e.where + ".map", "no such file " + map_path.string() + hint);
+            suite_error(file, e.where + ".map", "no such file " + map_path.string() + hint);
         const std::string map_name = map_path.stem().string();
         for (int k : e.agents) {
             std::vector<std::string> patterns;
@@ -238,13 +235,14 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                 std::vector<std::string> matched;
                 if (!has_glob(rel.filename().string())) {
                     if (!fs::is_regular_file(root / rel))
-                        fail(file, e.where + ".scen",
-                             "no such file " + (root / rel).string() + hint);
+                        suite_error(file, e.where + ".scen",
+                                    "no such file " + (root / rel).string() + hint);
                     matched.push_back(rel.string());
                 } else {
                     const fs::path dir = root / rel.parent_path();
                     if (!fs::is_directory(dir))
-                        fail(file, e.where + ".scen", "no such folder " + dir.string() + hint);
+                        suite_error(file, e.where + ".scen",
+                                    "no such folder " + dir.string() + hint);
                     const std::string glob = rel.filename().string();
                     for (const auto& de : fs::directory_iterator(dir)) {
                         const std::string fname = de.path().filename().string();
@@ -253,8 +251,8 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                     }
                     std::sort(matched.begin(), matched.end(), natural_less);
                     if (matched.empty())
-                        fail(file, e.where + ".scen",
-                             "no file matches " + (root / rel).string() + hint);
+                        suite_error(file, e.where + ".scen",
+                                    "no file matches " + (root / rel).string() + hint);
                 }
                 if (e.max_files > 0 && static_cast<int>(matched.size()) > e.max_files)
                     matched.resize(static_cast<std::size_t>(e.max_files));
@@ -266,9 +264,9 @@ std::vector<Job> expand_suite(const Suite& suite, const ExpandOptions& opts,
                 const fs::path scen_path = root / rel;
                 const int rows = count_scen_rows(scen_path.string());
                 if (rows < k)
-                    fail(file, e.where,
-                         scen_path.string() + " has " + std::to_string(rows) +
-                             " agents, fewer than k = " + std::to_string(k));
+                    suite_error(file, e.where,
+                                scen_path.string() + " has " + std::to_string(rows) +
+                                    " agents, fewer than k = " + std::to_string(k));
                 add_jobs(map_name, rel, fs::path(rel).stem().string(), map_path, scen_path, k);
             }
         }

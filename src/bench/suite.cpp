@@ -19,24 +19,22 @@ namespace {
 
 const char* type_name(const json& j) { return j.type_name(); }
 
-[[noreturn]] void fail(const std::string& file, const std::string& where, const std::string& msg) {
-    throw InputError(file, 0, where + ": " + msg);
-}
-
 std::string get_string(const std::string& file, const std::string& where, const json& j) {
-    if (!j.is_string()) fail(file, where, std::string("expected a string, got ") + type_name(j));
+    if (!j.is_string())
+        suite_error(file, where, std::string("expected a string, got ") + type_name(j));
     return j.get<std::string>();
 }
 
 double get_positive_number(const std::string& file, const std::string& where, const json& j) {
     if (!j.is_number() || j.get<double>() <= 0)
-        fail(file, where, "expected a positive number, got " + j.dump());
+        suite_error(file, where, "expected a positive number, got " + j.dump());
     return j.get<double>();
 }
 
 long long get_int(const std::string& file, const std::string& where, const json& j, long long min) {
     if (!j.is_number_integer() || j.get<long long>() < min)
-        fail(file, where, "expected an integer >= " + std::to_string(min) + ", got " + j.dump());
+        suite_error(file, where,
+                    "expected an integer >= " + std::to_string(min) + ", got " + j.dump());
     return j.get<long long>();
 }
 
@@ -49,7 +47,8 @@ std::vector<std::string> get_strings(const std::string& file, const std::string&
         for (std::size_t i = 0; i < j.size(); ++i)
             out.push_back(get_string(file, where + "[" + std::to_string(i) + "]", j[i]));
     } else {
-        fail(file, where, "expected a string or a non-empty list of strings, got " + j.dump());
+        suite_error(file, where,
+                    "expected a string or a non-empty list of strings, got " + j.dump());
     }
     return out;
 }
@@ -64,19 +63,21 @@ std::vector<long long> get_int_list(const std::string& file, const std::string& 
     } else if (j.is_object()) {
         for (const auto& [key, value] : j.items()) {
             if (key != "from" && key != "to" && key != "step")
-                fail(file, where, "unknown field '" + key + "' (a range has from, to, step)");
+                suite_error(file, where,
+                            "unknown field '" + key + "' (a range has from, to, step)");
         }
         if (!j.contains("from") || !j.contains("to"))
-            fail(file, where, "a range needs \"from\" and \"to\"");
+            suite_error(file, where, "a range needs \"from\" and \"to\"");
         const long long from = get_int(file, where + ".from", j["from"], min);
         const long long to = get_int(file, where + ".to", j["to"], from);
         const long long step =
             j.contains("step") ? get_int(file, where + ".step", j["step"], 1) : 1;
-        if ((to - from) / step > 1000000) fail(file, where, "range too large");
+        if ((to - from) / step > 1000000) suite_error(file, where, "range too large");
         for (long long v = from; v <= to; v += step) out.push_back(v);
     } else {
-        fail(file, where,
-             "expected a non-empty list of integers or {\"from\": a, \"to\": b}, got " + j.dump());
+        suite_error(
+            file, where,
+            "expected a non-empty list of integers or {\"from\": a, \"to\": b}, got " + j.dump());
     }
     return out;
 }
@@ -87,12 +88,16 @@ void check_fields(const std::string& file, const std::string& where, const json&
         if (!known.count(key)) {
             std::string list;
             for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-            fail(file, where, "unknown field '" + key + "' (known: " + list + ")");
+            suite_error(file, where, "unknown field '" + key + "' (known: " + list + ")");
         }
     }
 }
 
 }  // namespace
+
+void suite_error(const std::string& file, const std::string& where, const std::string& msg) {
+    throw InputError(file, 0, where + ": " + msg);
+}
 
 Suite parse_suite(const std::string& text, const std::string& file) {
     json j;
@@ -109,19 +114,19 @@ Suite parse_suite(const std::string& text, const std::string& file) {
         throw InputError(file, line, "invalid JSON: " + msg);
     }
     if (!j.is_object())
-        fail(file, "suite", std::string("expected a JSON object, got ") + type_name(j));
+        suite_error(file, "suite", std::string("expected a JSON object, got ") + type_name(j));
     check_fields(file, "suite", j,
                  {"name", "description", "notes", "variants", "time_limit_s", "memory_limit_mb",
                   "seed", "instances"});
     Suite s;
     s.file = file;
-    if (!j.contains("name")) fail(file, "suite", "missing field \"name\"");
+    if (!j.contains("name")) suite_error(file, "suite", "missing field \"name\"");
     s.name = get_string(file, "name", j["name"]);
     if (s.name.empty() || s.name.find_first_of("/\\|,\" ") != std::string::npos)
-        fail(file, "name", "must be non-empty without '/', '|', ',', quotes or spaces");
+        suite_error(file, "name", "must be non-empty without '/', '|', ',', quotes or spaces");
     if (j.contains("description"))
         s.description = get_string(file, "description", j["description"]);
-    if (!j.contains("variants")) fail(file, "suite", "missing field \"variants\"");
+    if (!j.contains("variants")) suite_error(file, "suite", "missing field \"variants\"");
     s.variants = get_strings(file, "variants", j["variants"]);
     if (j.contains("time_limit_s"))
         s.time_limit_s = get_positive_number(file, "time_limit_s", j["time_limit_s"]);
@@ -130,28 +135,30 @@ Suite parse_suite(const std::string& text, const std::string& file) {
     if (j.contains("seed"))
         s.seed = static_cast<std::uint64_t>(get_int(file, "seed", j["seed"], 0));
     if (!j.contains("instances") || !j["instances"].is_array() || j["instances"].empty())
-        fail(file, "instances", "expected a non-empty list of instance entries");
+        suite_error(file, "instances", "expected a non-empty list of instance entries");
     const json& list = j["instances"];
     for (std::size_t n = 0; n < list.size(); ++n) {
         const json& e = list[n];
         SuiteEntry entry;
         entry.where = "instances[" + std::to_string(n) + "]";
         const std::string& w = entry.where;
-        if (!e.is_object()) fail(file, w, std::string("expected an object, got ") + type_name(e));
-        if (!e.contains("agents")) fail(file, w, "missing field \"agents\"");
+        if (!e.is_object())
+            suite_error(file, w, std::string("expected an object, got ") + type_name(e));
+        if (!e.contains("agents")) suite_error(file, w, "missing field \"agents\"");
         for (long long k : get_int_list(file, w + ".agents", e["agents"], 1))
             entry.agents.push_back(static_cast<int>(k));
         if (e.contains("generate")) {
             check_fields(file, w, e, {"generate", "params", "seeds", "agents"});
             entry.generate = get_string(file, w + ".generate", e["generate"]);
             if (e.contains("params")) {
-                if (!e["params"].is_object()) fail(file, w + ".params", "expected an object");
+                if (!e["params"].is_object())
+                    suite_error(file, w + ".params", "expected an object");
                 entry.params = e["params"];
                 if (entry.params.contains("agents"))
-                    fail(file, w + ".params.agents",
-                         "set the agent counts in \"agents\", not in params");
+                    suite_error(file, w + ".params.agents",
+                                "set the agent counts in \"agents\", not in params");
             }
-            if (!e.contains("seeds")) fail(file, w, "missing field \"seeds\"");
+            if (!e.contains("seeds")) suite_error(file, w, "missing field \"seeds\"");
             for (long long seed : get_int_list(file, w + ".seeds", e["seeds"], 0))
                 entry.seeds.push_back(static_cast<std::uint64_t>(seed));
             // Check the generator and its parameters now, not after hours of runs.
@@ -160,19 +167,19 @@ Suite parse_suite(const std::string& text, const std::string& file) {
             try {
                 generate_instance(entry.generate, p, 0);
             } catch (const std::invalid_argument& ex) {
-                fail(file, w, ex.what());
+                suite_error(file, w, ex.what());
             }
         } else {
             check_fields(file, w, e, {"map", "scen", "agents", "base", "indices", "max_files"});
-            if (!e.contains("map")) fail(file, w, "missing field \"map\" (or \"generate\")");
+            if (!e.contains("map")) suite_error(file, w, "missing field \"map\" (or \"generate\")");
             entry.map = get_string(file, w + ".map", e["map"]);
-            if (!e.contains("scen")) fail(file, w, "missing field \"scen\"");
+            if (!e.contains("scen")) suite_error(file, w, "missing field \"scen\"");
             entry.scen = get_strings(file, w + ".scen", e["scen"]);
             if (e.contains("base")) {
                 entry.base = get_string(file, w + ".base", e["base"]);
                 if (entry.base != "benchmarks" && entry.base != "suite")
-                    fail(file, w + ".base",
-                         "expected \"benchmarks\" or \"suite\", got \"" + entry.base + "\"");
+                    suite_error(file, w + ".base",
+                                "expected \"benchmarks\" or \"suite\", got \"" + entry.base + "\"");
             }
             if (e.contains("indices")) {
                 for (long long i : get_int_list(file, w + ".indices", e["indices"], 0))
@@ -182,9 +189,9 @@ Suite parse_suite(const std::string& text, const std::string& file) {
                 entry.scen.begin(), entry.scen.end(),
                 [](const std::string& p) { return p.find("{i}") != std::string::npos; });
             if (uses_i != !entry.indices.empty())
-                fail(file, w,
-                     uses_i ? "\"scen\" uses {i} but there are no \"indices\""
-                            : "\"indices\" given but \"scen\" has no {i}");
+                suite_error(file, w,
+                            uses_i ? "\"scen\" uses {i} but there are no \"indices\""
+                                   : "\"indices\" given but \"scen\" has no {i}");
             if (e.contains("max_files"))
                 entry.max_files =
                     static_cast<int>(get_int(file, w + ".max_files", e["max_files"], 1));

@@ -51,6 +51,11 @@ struct Suite {
 Suite parse_suite(const std::string& text, const std::string& file);
 Suite read_suite(const std::string& path);
 
+// Throws the InputError for a flaw of suite file `file` at `where`, a path into its
+// JSON such as "instances[2].map". The parse and the expansion (bench/jobs) share it.
+[[noreturn]] void suite_error(const std::string& file, const std::string& where,
+                              const std::string& msg);
+
 // Generates one instance from a suite-style generator spec (kind, params object with
 // "agents" set) — shared by `hocbs gen` and the suites. Throws std::invalid_argument.
 Instance generate_instance(const std::string& kind, const nlohmann::json& params,

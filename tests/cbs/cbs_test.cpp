@@ -5,26 +5,12 @@
 #include "cbs/search.hpp"
 #include "support/classified_root.hpp"
 #include "support/instances.hpp"
+#include "support/solve_checked.hpp"
 #include "support/validate.hpp"
 
 using namespace hocbs;
 
-namespace {
-
-Result solve_checked(const Instance& inst, const std::string& variant, Limits limits = {}) {
-    const auto config = config_from_name(variant);
-    REQUIRE(config);
-    Result r = solve(inst, *config, limits);
-    if (r.status == SolveStatus::kOptimal) {
-        const mapfv::Report report = test::validate(inst, r);
-        INFO("validator: " << test::first_violation(report));
-        REQUIRE(report.valid());
-        CHECK(r.lower_bound == r.soc);
-    }
-    return r;
-}
-
-}  // namespace
+using test::solve_checked;
 
 TEST_CASE("cbs: bundled instances have their known optimal SOC") {
     struct Known {

@@ -14,6 +14,7 @@
 #include "reasoning/target.hpp"
 #include "support/classified_root.hpp"
 #include "support/instances.hpp"
+#include "support/solve_checked.hpp"
 #include "support/validate.hpp"
 
 using namespace hocbs;
@@ -22,22 +23,18 @@ namespace {
 
 using test::classified_root;
 
-Result solve_checked(const Instance& inst, const std::string& variant) {
+// solve_checked with a node limit, so that a regression in the reasoning cannot hang
+// the test.
+Result solve_bounded(const Instance& inst, const std::string& variant) {
     Limits limits;
     limits.node_limit = 20000;
-    const Result r = solve(inst, *config_from_name(variant), limits);
-    if (r.status == SolveStatus::kOptimal) {
-        const mapfv::Report report = test::validate(inst, r);
-        INFO(variant << ": " << test::first_violation(report));
-        REQUIRE(report.valid());
-    }
-    return r;
+    return test::solve_checked(inst, variant, limits);
 }
 
-// Solves with the variant (solve_checked: a valid plan), which must reach `opt`.
+// Solves with the variant (solve_bounded: a valid plan), which must reach `opt`.
 Result solve_to_optimum(const Instance& inst, const char* variant, long long opt) {
     INFO(variant);
-    Result res = solve_checked(inst, variant);
+    Result res = solve_bounded(inst, variant);
     REQUIRE(res.status == SolveStatus::kOptimal);
     CHECK(res.soc == opt);
     return res;
@@ -203,7 +200,7 @@ TEST_CASE("rectangle: +r reaches the optimum with far fewer CT nodes in open roo
     const Instance inst = open_room_rectangle();
     const long long opt = oracle_soc(inst);
     CHECK(opt == 9 + 9 + 1);
-    const Result plain = solve_checked(inst, "ICBS");
+    const Result plain = solve_bounded(inst, "ICBS");
     for (const char* v : {"ICBS+r", "CG+r", "WDG+r", "WDG+hr", "WDG+hrct"}) {
         INFO(v);
         const Result res = solve_to_optimum(inst, v, opt);
@@ -351,7 +348,7 @@ TEST_CASE("corridor: two agents crossing a one-cell-wide corridor in opposite di
               path_cost(r->node->path(agent), inst.goals[agent]) + 1);
     }
     const long long opt = oracle_soc(inst);
-    const Result plain = solve_checked(inst, "ICBS");
+    const Result plain = solve_bounded(inst, "ICBS");
     for (const char* v : {"ICBS+c", "WDG+c", "WDG+rct", "WDG+hrct"}) {
         INFO(v);
         const Result res = solve_to_optimum(inst, v, opt);
@@ -395,8 +392,8 @@ TEST_CASE("corridor: a goal inside the corridor (target corridor)") {
         CHECK(res.stats.splits.count("target_corridor") == 1);
     }
     // Without corridor reasoning the same instance takes many more nodes.
-    CHECK(solve_checked(inst, "WDG+rct").stats.ct_expanded * 4 <
-          solve_checked(inst, "WDG+rt").stats.ct_expanded);
+    CHECK(solve_bounded(inst, "WDG+rct").stats.ct_expanded * 4 <
+          solve_bounded(inst, "WDG+rt").stats.ct_expanded);
 }
 
 TEST_CASE("corridor: the ranges come from arrivals under the node's constraints") {
@@ -513,7 +510,7 @@ TEST_CASE("corridor: two agents meeting head-on in the open (pseudo-corridor)") 
         const Result res = solve_to_optimum(inst, v, opt);
         CHECK(res.stats.splits.count("pseudo_corridor") >= 1);
     }
-    const Result plain = solve_checked(inst, "ICBS+c!no-pseudo");
+    const Result plain = solve_bounded(inst, "ICBS+c!no-pseudo");
     CHECK(plain.soc == opt);
     CHECK(plain.stats.splits.count("pseudo_corridor") == 0);
 }

@@ -62,6 +62,9 @@ std::string input_error(F&& f) {
 }
 
 /// HOCBS_BENCHMARKS from the environment (set by ctest), or "" if absent.
+/// A cell's index on the grid, as an int (the certificate searches' node index).
+inline int idx(const mapfv::Grid& g, Cell c) { return static_cast<int>(g.index(c)); }
+
 inline std::string benchmarks_dir() {
     const char* d = std::getenv("HOCBS_BENCHMARKS");
     return d == nullptr ? "" : d;

@@ -12,10 +12,9 @@
 
 using namespace mapfv;
 using namespace mapfv::cert;
+using vtest::idx;
 
 namespace {
-
-int idx(const Grid& g, Cell c) { return static_cast<int>(g.index(c)); }
 
 // Every walk of length `cost` from start that obeys all constraints and has cost
 // exactly `cost` (checked with `violates`, which has its own tests).

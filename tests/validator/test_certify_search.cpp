@@ -17,6 +17,7 @@
 
 using namespace mapfv;
 using namespace mapfv::cert;
+using vtest::idx;
 
 namespace {
 
@@ -205,8 +206,6 @@ Case random_case(std::mt19937& rng) {
     }
     return c;
 }
-
-int idx(const Grid& g, Cell c) { return static_cast<int>(g.index(c)); }
 
 }  // namespace
 

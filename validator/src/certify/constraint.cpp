@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "text.hpp"
+
 namespace mapfv::cert {
 
 std::string to_string(ConstraintKind kind) {
@@ -45,14 +47,6 @@ Constraint length_max(int agent, std::int64_t t) {
 Constraint length_min(int agent, std::int64_t t) {
     return {ConstraintKind::length_min, agent, {}, {}, t, 0};
 }
-
-namespace {
-
-std::string cell_text(Cell c) {
-    return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]";
-}
-
-}  // namespace
 
 std::string to_string(const Constraint& c) {
     std::string s = "[\"" + to_string(c.kind) + "\", " + std::to_string(c.agent) + ", ";

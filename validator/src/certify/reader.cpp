@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "mapfv/input_error.hpp"
+#include "text.hpp"
 
 namespace mapfv::cert {
 
@@ -229,10 +230,6 @@ Cell cell_of(const json& v, const Where& w, const std::string& what) {
     const auto x = integer(v[0], w, what + "'s x", -(std::int64_t{1} << 30), std::int64_t{1} << 30);
     const auto y = integer(v[1], w, what + "'s y", -(std::int64_t{1} << 30), std::int64_t{1} << 30);
     return {static_cast<int>(x), static_cast<int>(y)};
-}
-
-std::string cell_text(Cell c) {
-    return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]";
 }
 
 Cell on_map(const json& v, const Where& w, const std::string& what, const Grid& g) {

@@ -8,6 +8,8 @@
 #include <set>
 #include <string>
 
+#include "text.hpp"
+
 namespace mapfv::cert {
 
 namespace {
@@ -30,19 +32,6 @@ std::string text_of(const Set& s) {
         out += (i ? ", " : "") + to_string(s[i]);
     }
     return out + "}";
-}
-
-std::string cell_text(Cell c) {
-    return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]";
-}
-
-std::string time_text(std::int64_t t) {
-    return t == kInfinite ? std::string("infinity") : std::to_string(t);
-}
-
-// Saturating arithmetic on times where kInfinite is infinity.
-std::int64_t plus(std::int64_t a, std::int64_t b) {
-    return a == kInfinite || b == kInfinite ? kInfinite : a + b;
 }
 
 const char* ordinal(std::size_t i) {

@@ -15,6 +15,7 @@
 #include "mapfv/certify/mdd.hpp"
 #include "mapfv/certify/vertex_cover.hpp"
 #include "rules.hpp"
+#include "text.hpp"
 
 namespace mapfv::cert {
 
@@ -27,13 +28,6 @@ struct ConstraintHash {
         return static_cast<std::size_t>(hash_of(c));
     }
 };
-
-std::int64_t plus(std::int64_t a, std::int64_t b) {
-    return a == kInfinite || b == kInfinite ? kInfinite : a + b;
-}
-std::string value_text(std::int64_t v) {
-    return v == kInfinite ? std::string("infinity") : std::to_string(v);
-}
 
 // One agent's state at the current node.
 struct AgentState {
@@ -164,7 +158,7 @@ class TreeVerifier final : public NodeQueries {
             f.tree = tree_.id;
             f.message = "tree " + std::to_string(tree_.id) + " (line " +
                         std::to_string(tree_.line) + ") claims " + std::to_string(tree_.claim) +
-                        " but its verified bound is " + value_text(best) +
+                        " but its verified bound is " + time_text(best) +
                         " (the least over its frontier, at node " + std::to_string(at.id) +
                         ", line " + std::to_string(at.line) + ")";
             throw Rejection(std::move(f));
@@ -322,7 +316,7 @@ class TreeVerifier final : public NodeQueries {
             reject_node(
                 node, s_.cert,
                 "its bound " + std::to_string(*node.bound) + " is above its verified bound " +
-                    value_text(bound) + " (sum of costs " + value_text(sum) +
+                    time_text(bound) + " (sum of costs " + time_text(sum) +
                     (sum == kInfinite ? ""
                                       : ", with the vertex cover of its h and its parent's bound") +
                     ")",
