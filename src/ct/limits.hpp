@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "core/budget.hpp"
+#include "core/plan.hpp"
 
 namespace hocbs {
 
@@ -46,6 +48,10 @@ struct Limits {
     // of the low level's deadlines, keyed by cells and constraints (not by agent
     // numbers), shared instead of each pair search building them again.
     SearchCaches* caches = nullptr;
+    // Set by a search for its sub-searches: the agents' paths at the root, each of
+    // least cost under its root constraints (the caller's node's paths), taken instead
+    // of planning them again. Empty: the root plans every agent.
+    std::vector<std::shared_ptr<const Path>> root_paths;
     // For a process that exits right after the solve (hocbs solve, a bench run): the
     // search's memory is not freed but left to the exit, which saves its teardown
     // (0.2 s after a 1 s search; freeing a big tree can take seconds) so that the

@@ -5,6 +5,8 @@
 #include <array>
 #include <cassert>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "ct/classification.hpp"
 
@@ -293,11 +295,19 @@ std::unique_ptr<CTNode> SearchContext::make_root(const std::vector<Constraint>& 
     root->paths.assign(k, nullptr);
     root->mdds.assign(k, nullptr);
     std::vector<int> all(k);
+    const auto& given = limits_.root_paths;
+    if (!given.empty() && given.size() != static_cast<std::size_t>(k))
+        throw std::invalid_argument("Limits::root_paths: " + std::to_string(given.size()) +
+                                    " paths for " + std::to_string(k) + " agents");
     for (int a = 0; a < k; ++a) {
-        std::optional<Path> path = plan(*root, a);
-        if (!path) return nullptr;
-        root->g += path_cost(*path, instance_.goals[a]);
-        root->paths[a] = std::make_shared<const Path>(std::move(*path));
+        if (!given.empty()) {
+            root->paths[a] = given[static_cast<std::size_t>(a)];
+        } else {
+            std::optional<Path> path = plan(*root, a);
+            if (!path) return nullptr;
+            root->paths[a] = std::make_shared<const Path>(std::move(*path));
+        }
+        root->g += path_cost(*root->paths[a], instance_.goals[a]);
         all[a] = a;
     }
     update_conflicts(*root, {}, all);

@@ -88,6 +88,10 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     limits.budget = &ctx.budget();  // a limit reached inside ends the whole search
     limits.within_search = true;
     limits.caches = &ctx.caches();  // the same grid: cells and constraints mean the same
+    // The node's two paths are of least cost under these constraints: the pair search
+    // starts from them instead of planning them again.
+    limits.root_paths = {node.paths[static_cast<std::size_t>(a1)],
+                         node.paths[static_cast<std::size_t>(a2)]};
     if (ProofLog* log = ctx.limits().proof) {
         limits.proof = log;
         const std::vector<int>& outer = ctx.limits().proof_agents;
