@@ -10,7 +10,8 @@ option(HOCBS_BUILD_FUZZ "Build libFuzzer harnesses (needs clang-14)" OFF)
 option(HOCBS_SANITIZE "Build everything with ASan and UBSan" OFF)
 option(HOCBS_WERROR "Treat compiler warnings as errors" OFF)
 option(HOCBS_BUILD_PROOFS "Check the Coq proofs in proofs/ as a test (needs coqc)" ON)
-option(HOCBS_UNITY_BUILD "Compile each target's sources in batches of 6 (unity build)" ON)
+option(HOCBS_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+set(HOCBS_UNITY_BATCH 6 CACHE STRING "Files per unity batch (0: a whole target at once)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,10 +24,11 @@ endif()
 # Unity build: a batch compiles the heavy headers (CLI11, nlohmann/json, Catch2) once
 # instead of once per file; the test build's compile time falls by about 40 %
 # (docs/testing.md). Names in anonymous namespaces must then be unique across the
-# files of a target; -DHOCBS_UNITY_BUILD=OFF compiles file by file.
+# files of a target (-DHOCBS_UNITY_BATCH=0 checks that for all of them at once);
+# -DHOCBS_UNITY_BUILD=OFF compiles file by file.
 if(HOCBS_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 6)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${HOCBS_UNITY_BATCH})
 endif()
 
 add_compile_options(-Wall -Wextra)

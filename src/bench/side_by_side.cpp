@@ -9,13 +9,13 @@
 
 namespace hocbs::bench {
 
-namespace {
-
-std::string fixed(double x, int digits) {
+std::string fixed(double v, int digits) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
     return buf;
 }
+
+namespace {
 
 std::string run_text(const RunRecord& r) {
     return std::to_string(std::max(1LL, r.ct_expanded)) + " nodes, " + fixed(r.runtime_s, 3) + " s";

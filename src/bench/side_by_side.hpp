@@ -46,4 +46,7 @@ std::string side_by_side_csv(const std::vector<RunRecord>& records, const std::s
 // A Markdown section: solved per map, SOC agreement, the ratios and the lists.
 std::string side_by_side_markdown(const SideBySide& s);
 
+// `v` with `digits` decimals ("%.*f"), as the report's tables write numbers.
+std::string fixed(double v, int digits);
+
 }  // namespace hocbs::bench

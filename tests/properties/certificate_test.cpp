@@ -20,7 +20,7 @@ using namespace hocbs::test;
 
 namespace {
 
-std::vector<std::string> variants_under_test() {
+std::vector<std::string> certified_variants() {
     std::vector<std::string> names = variant_names();
     for (const char* extra :
          {"ICBS+h!full-id", "WDG+hrct!no-bp", "CBS!bp", "WDG+hrct!pair-nodes=1",
@@ -48,7 +48,7 @@ TEST_CASE("certificates: every variant's certificate verifies, with the oracle's
         bool decided = false;
         const std::optional<long long> optimum = optimum_of(inst, decided);
         RC_PRE(decided);
-        for (const std::string& v : variants_under_test()) {
+        for (const std::string& v : certified_variants()) {
             Limits limits;
             limits.node_limit = 300;  // past it, a lower-bound certificate
             limits.time_s = 30;

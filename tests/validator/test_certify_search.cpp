@@ -136,13 +136,13 @@ std::int64_t brute_arrival(const Grid& g, Cell start, Cell goal, Cell target,
 
 // ---- random cases ----------------------------------------------------------------
 
-struct Case {
+struct RandomCase {
     Grid grid;
     Cell start, goal;
     std::vector<Constraint> cs;
 };
 
-Case random_case(std::mt19937& rng) {
+RandomCase random_case(std::mt19937& rng) {
     const int w = 2 + static_cast<int>(rng() % 4), h = 1 + static_cast<int>(rng() % 4);
     std::vector<std::string> rows(static_cast<std::size_t>(h),
                                   std::string(static_cast<std::size_t>(w), '.'));
@@ -150,7 +150,7 @@ Case random_case(std::mt19937& rng) {
         for (char& ch : r)
             if (rng() % 6 == 0) ch = '@';
     std::vector<Cell> free;
-    Case c;
+    RandomCase c;
     c.grid = Grid::from_rows(rows);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
@@ -215,7 +215,7 @@ TEST_CASE("certify search: optimal cost equals brute force on random cases", "[c
     WorkBudget budget(1'000'000'000, 10'000'000);
     int finite = 0, infinite = 0;
     for (int iter = 0; iter < 4000; ++iter) {
-        const Case c = random_case(rng);
+        const RandomCase c = random_case(rng);
         const ConstraintTable table(c.grid, idx(c.grid, c.goal), c.cs);
         const auto dist = bfs_distances(c.grid, idx(c.grid, c.goal));
         budget.begin("test");
@@ -257,7 +257,7 @@ TEST_CASE("certify search: earliest arrival equals brute force on random cases",
     WorkBudget budget(1'000'000'000, 10'000'000);
     int finite = 0, infinite = 0;
     for (int iter = 0; iter < 4000; ++iter) {
-        const Case c = random_case(rng);
+        const RandomCase c = random_case(rng);
         std::vector<Cell> free;
         for (int y = 0; y < c.grid.height(); ++y)
             for (int x = 0; x < c.grid.width(); ++x)
