@@ -12,7 +12,7 @@ if(DEFINED ENV{HOCBS_BENCHMARKS})
 else()
   set(_benchmarks_default "${PROJECT_SOURCE_DIR}/../shared/benchmarks")
 endif()
-set(HOCBS_BENCHMARKS_DIR "${_benchmarks_default}" CACHE PATH
+set(HOCBS_BENCHMARKS "${_benchmarks_default}" CACHE PATH
     "MovingAI maps and scenarios (download from movingai.com/benchmarks/mapf)")
 
 # Labels of the tests that run a program (ctest -L; docs/testing.md): "cli" for every
@@ -74,7 +74,7 @@ function(hocbs_add_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hocbs_tools Catch2::Catch2WithMain rapidcheck rapidcheck_catch)
   target_compile_definitions(${name} PRIVATE
-    HOCBS_BENCHMARKS_DIR="${HOCBS_BENCHMARKS_DIR}"
+    HOCBS_BENCHMARKS="${HOCBS_BENCHMARKS}"
     HOCBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # A test that needs the benchmark data and finds none says "SKIPPED:" (a Catch
   # warning, printed even when it passes): ctest reports it as skipped, not passed.

@@ -323,7 +323,7 @@ TEST_CASE("low level: a lower bound on the cost never makes the path longer (lar
 TEST_CASE("low level: a lower bound on the cost does not make the path longer (maze-32-32-2)") {
     // Found by mapf-certify on a hocbs certificate: with min_cost 96 the search answered
     // 98 for an optimum of 97 (a later time of a merged state was expanded first).
-    const std::filesystem::path root = HOCBS_BENCHMARKS_DIR;
+    const std::filesystem::path root = HOCBS_BENCHMARKS;
     const std::filesystem::path map = root / "movingai/maps/maze-32-32-2.map";
     const std::filesystem::path scen = root / "movingai/scen-random/maze-32-32-2-random-1.scen";
     if (!std::filesystem::exists(map) || !std::filesystem::exists(scen)) {

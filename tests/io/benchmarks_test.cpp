@@ -15,7 +15,7 @@ namespace {
 
 fs::path benchmarks_dir() {
     if (const char* env = std::getenv("HOCBS_BENCHMARKS")) return env;
-    return HOCBS_BENCHMARKS_DIR;
+    return HOCBS_BENCHMARKS;
 }
 
 std::vector<fs::path> files_with_extension(const fs::path& dir, const std::string& ext) {

@@ -172,7 +172,7 @@ TEST_CASE("conversions refuse what they cannot do, naming the file") {
 }
 
 TEST_CASE("lak503d plans round-trip across every pair of formats") {
-    const std::string root = HOCBS_BENCHMARKS_DIR;
+    const std::string root = HOCBS_BENCHMARKS;
     const std::string map = root + "/movingai/maps/lak503d.map";
     const std::string scen = root + "/movingai/scen-cbs2018/lak503dmap-30agents-0.scen";
     if (!std::filesystem::exists(map) || !std::filesystem::exists(scen)) {

@@ -284,7 +284,7 @@ TEST_CASE("agent colours are distinct and deterministic") {
 }
 
 TEST_CASE("lak503d (194x194) renders in well under a second into a small file") {
-    const std::string root = HOCBS_BENCHMARKS_DIR;
+    const std::string root = HOCBS_BENCHMARKS;
     const std::string map = root + "/movingai/maps/lak503d.map";
     const std::string scen = root + "/movingai/scen-cbs2018/lak503dmap-50agents-0.scen";
     if (!std::filesystem::exists(map) || !std::filesystem::exists(scen)) {

@@ -30,7 +30,7 @@ foreach(spec "~[slow]~[.]" "[slow]")
   endif()
   catch_discover_tests(validator-tests TEST_SPEC "${spec}"
     TEST_PREFIX "validator."
-    PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS=${HOCBS_BENCHMARKS_DIR}" LABELS ${labels}
+    PROPERTIES ENVIRONMENT "HOCBS_BENCHMARKS=${HOCBS_BENCHMARKS}" LABELS ${labels}
                SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endforeach()
 
