@@ -251,8 +251,7 @@ TEST_CASE("the default warehouse is the 31x79-w5 map of the CBS papers", "[gen]"
     const Instance w = generate_warehouse({}, 1);
     CHECK(w.grid.width() == 79);
     CHECK(w.grid.height() == 31);
-    const std::string path =
-        std::string(HOCBS_BENCHMARKS) + "/warehouse-cbs/31x79-w5/31x79-w5.map";
+    const std::string path = std::string(HOCBS_BENCHMARKS) + "/warehouse-cbs/31x79-w5/31x79-w5.map";
     if (!std::filesystem::exists(path)) {
         WARN("SKIPPED: " << path << " is absent (see docs/benchmarks.md)");
         return;
