@@ -27,6 +27,12 @@ add_test(NAME "bench: --cbsh2rtc runs it side by side, validates its plans and c
 set_tests_properties("bench: --cbsh2rtc runs it side by side, validates its plans and compares (a stand-in)"
                      PROPERTIES TIMEOUT 600)
 
+add_test(NAME "bench: make-wide-suite calibrates k per map, skips scens unsolved at a smaller k, resumes from its cache (a stand-in)"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_wide_suite_test.sh ${PROJECT_SOURCE_DIR}/scripts/make-wide-suite
+                 ${CMAKE_CURRENT_BINARY_DIR}/make-wide-suite $<TARGET_FILE:hocbs>)
+set_tests_properties("bench: make-wide-suite calibrates k per map, skips scens unsolved at a smaller k, resumes from its cache (a stand-in)"
+                     PROPERTIES TIMEOUT 300)
+
 # hocbs gen and bench run-one through the command line (hocbs_cli_test: tests/cli).
 set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
 hocbs_cli_test("gen random writes the paper's 20x20 grid with 30% obstacles" 0
