@@ -259,9 +259,14 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
 const Conflict& HighLevel::choose_conflict(CTNode& node) {
     classify_conflicts(ctx_, node);
     const bool prioritize = ctx_.config().prioritize_conflicts;
+    // Ties within a class and kind (docs/solver.md): a fixed pseudo-random order, a hash
+    // of the conflict mixed with the seed; with "!earliest" the earliest first, hashed
+    // only when a seed is given (the order before the hash became the default).
     const std::uint64_t seed = ctx_.limits().seed;
+    const bool earliest = ctx_.config().earliest_conflict_first;
+    const bool hashed = !earliest || seed != 0;
     auto tie_key = [seed](const Conflict& c) {
-        std::uint64_t h = mix(seed);
+        std::uint64_t h = mix(seed + 1);
         for (std::uint64_t x : {std::uint64_t(c.a1), std::uint64_t(c.a2), std::uint64_t(c.type),
                                 std::uint64_t(c.u), std::uint64_t(c.v + 1)})
             h = mix(h ^ x);
@@ -279,8 +284,8 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
     auto before = [&](const Conflict& x, const Conflict& y) {
         if (prioritize && rank(x) != rank(y)) return rank(x) > rank(y);
         if (x.kind != y.kind) return x.kind > y.kind;  // target, corridor, rectangle, standard
-        if (x.t != y.t) return x.t < y.t;
-        if (seed != 0) {
+        if (earliest && x.t != y.t) return x.t < y.t;
+        if (hashed) {
             const auto kx = tie_key(x), ky = tie_key(y);
             if (kx != ky) return kx < ky;
         }
@@ -288,7 +293,8 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
         if (x.a2 != y.a2) return x.a2 < y.a2;
         if (x.type != y.type) return x.type < y.type;
         if (x.u != y.u) return x.u < y.u;
-        return x.v < y.v;
+        if (x.v != y.v) return x.v < y.v;
+        return x.t < y.t;
     };
     const Conflict* best = &node.conflicts.front();
     for (const Conflict& c : node.conflicts) {

@@ -411,7 +411,7 @@ Action add_bench(CLI::App& app) {
     add_whole(one, "--memory-limit", o->one.memory_limit_mb, "Memory limit in MB",
               memory_mb_range())
         ->capture_default_str();
-    add_whole(one, "--seed", o->one.seed, "Tie-breaking seed (0: none)", seed_range());
+    add_whole(one, "--seed", o->one.seed, "Seed of the order among equal conflicts", seed_range());
     one->add_option("--suite", o->one.suite, "Suite name (results column)");
     one->add_option("--map-name", o->one.map_name,
                     "Map name (results column; default: the map's stem)");

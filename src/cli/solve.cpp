@@ -133,7 +133,8 @@ Action add_solve(CLI::App& app) {
              seconds_range())
         ->capture_default_str();
     sub->add_option("--solver", opt->solver, "Variant: " + variant_list())->capture_default_str();
-    add_whole(sub, "--seed", opt->seed, "Seed for tie-breaking among equal conflicts (0: none)",
+    add_whole(sub, "--seed", opt->seed,
+              "Seed of the order among equal conflicts (each seed its own fixed order)",
               seed_range());
     add_whole(sub, "--node-limit", opt->node_limit, "Limit on CT nodes expanded",
               node_limit_range());

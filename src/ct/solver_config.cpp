@@ -30,6 +30,7 @@ std::string SolverConfig::name() const {
     std::string out = suffix.empty() ? base : base + "+" + suffix;
     if (bypass != prioritize_conflicts) out += bypass ? "!bp" : "!no-bp";
     if (!interleaved_open) out += "!one-order";
+    if (earliest_conflict_first) out += "!earliest";
     if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded)
         out += "!rect-late";
     if (rectangle && rectangle_cardinal_only) out += "!rect-cardinal";
@@ -123,6 +124,8 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
             config.bypass = true;
         } else if (tag == "one-order") {
             config.interleaved_open = false;
+        } else if (tag == "earliest") {
+            config.earliest_conflict_first = true;
         } else if (tag == "rect-late") {
             if (!config.rectangle) return needs("+r");
             config.rectangle_late_entrances = true;
@@ -164,10 +167,11 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
         } else if (tag == "unsafe:dropped-constraint") {
             config.unsafe = UnsafeSplit::kDroppedConstraint;
         } else {
-            return reject("unknown tag '!" + std::string(tag) +
-                          "' (tags: !no-bp, !bp, !one-order, !rect-late, !rect-cardinal, "
-                          "!count-conflicts, !headon-first, "
-                          "!no-pseudo, !no-feasibility, !pair-nodes=N, !full-id, !unsafe:...)");
+            return reject(
+                "unknown tag '!" + std::string(tag) +
+                "' (tags: !no-bp, !bp, !one-order, !earliest, !rect-late, !rect-cardinal, "
+                "!count-conflicts, !headon-first, "
+                "!no-pseudo, !no-feasibility, !pair-nodes=N, !full-id, !unsafe:...)");
         }
     }
     return config;

@@ -73,6 +73,13 @@ struct SolverConfig {
     // or "+t"; "!headon-first" keeps the paper's order, head-on first (docs/RESULTS.md).
     // "+h" and "+hr" always use the paper's order.
     bool reasoning_first = false;
+    // Ties between conflicts of the same class and kind, which ICBS leaves open (the
+    // paper: CBS "chooses a conflict randomly"; CBSH2-RTC picks at random): by default a
+    // fixed pseudo-random order, a hash of the conflict's agents and cells mixed with
+    // Limits::seed, so node counts stay deterministic. Tag "!earliest": the earliest
+    // conflict first (the order before; on open maps with bypass it makes long
+    // plateaus: docs/RESULTS.md).
+    bool earliest_conflict_first = false;
     HeadOnIdentification head_on_identification = HeadOnIdentification::kAccelerated;
     UnsafeSplit unsafe = UnsafeSplit::kNone;
     // Node limit of WDG's two-agent CBS; past it, the sub-search's lower bound is the
@@ -89,7 +96,7 @@ struct SolverConfig {
 
 // Parses a variant name (docs/solver.md): a base (CBS, ICBS, CG, DG, WDG), optionally
 // "+" and suffix letters (h, r, c, t, in any order), then tags: "!no-bp", "!bp",
-// "!one-order", "!rect-late", "!rect-cardinal", "!count-conflicts", "!headon-first",
+// "!one-order", "!earliest", "!rect-late", "!rect-cardinal", "!count-conflicts", "!headon-first",
 // "!no-pseudo", "!no-feasibility", "!pair-nodes=N", "!full-id" and the unsafe
 // reproductions "!unsafe:lemma4-as-printed", "!unsafe:no-additional-nodes",
 // "!unsafe:rectangle-unguarded", "!unsafe:dropped-constraint". nullopt if it is not a

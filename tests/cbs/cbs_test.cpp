@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "cbs/search.hpp"
+#include "ct/ct_node.hpp"
+#include "ct/split.hpp"
 #include "support/classified_root.hpp"
 #include "support/instances.hpp"
 #include "support/solve_checked.hpp"
@@ -126,6 +128,40 @@ TEST_CASE("cbs: same instance, config and seed give the same plan and counts") {
     }
 }
 
+// Ties among conflicts of the chosen class and kind: "!earliest" takes the earliest;
+// the default (a hashed order) does not always, and is the same order on every run.
+TEST_CASE("cbs: conflicts of equal class go by a fixed hashed order, or earliest first") {
+    const Instance inst = test::bundled("warehouse-aisle", 6);
+    for (const bool earliest : {true, false}) {
+        long long splits = 0, not_earliest = 0;
+        std::vector<int> chosen_times;
+        Limits limits;
+        limits.on_split = [&](const CTNode& node, const Conflict& c, const Split&) {
+            ++splits;
+            chosen_times.push_back(c.t);
+            for (const Conflict& o : node.conflicts)
+                if (o.cls == c.cls && o.kind == c.kind && o.t < c.t) {
+                    ++not_earliest;
+                    break;
+                }
+        };
+        const std::string name = earliest ? "ICBS!earliest" : "ICBS";
+        const Result r = solve_checked(inst, name, limits);
+        INFO(name);
+        REQUIRE(r.status == SolveStatus::kOptimal);
+        REQUIRE(splits > 1);
+        if (earliest)
+            CHECK(not_earliest == 0);
+        else
+            CHECK(not_earliest > 0);
+        const std::vector<int> first = chosen_times;
+        chosen_times.clear();
+        splits = 0;
+        solve_checked(inst, name, limits);
+        CHECK(chosen_times == first);
+    }
+}
+
 TEST_CASE("cbs: root constraints are honoured (solve_constrained)") {
     const Instance inst = test::bundled("swap-2x3", 2);
     // Forbid agent 0 from the top middle cell at t=1: it must take the long way or wait.
@@ -163,6 +199,11 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK_FALSE(config_from_name("WDG+hrct!one-order")->interleaved_open);
     CHECK(config_from_name("WDG+hrct!one-order")->name() == "WDG+hrct!one-order");
     CHECK(config_from_name("CBS!one-order")->name() == "CBS!one-order");
+    // Ties among conflicts of a class: hashed by default, a tag takes the earliest.
+    CHECK_FALSE(config_from_name("WDG+hrct")->earliest_conflict_first);
+    CHECK(config_from_name("WDG+hrct!earliest")->earliest_conflict_first);
+    CHECK(config_from_name("WDG+hrct!earliest")->name() == "WDG+hrct!earliest");
+    CHECK(config_from_name("CBS!earliest")->name() == "CBS!earliest");
     CHECK(config_from_name("WDG+r!rect-late")->rectangle_late_entrances);
     CHECK(config_from_name("WDG+r!rect-late")->name() == "WDG+r!rect-late");
     CHECK_FALSE(config_from_name("WDG+r")->rectangle_late_entrances);

@@ -1,7 +1,9 @@
 // CBSH heuristics: the vertex-cover solvers against brute force, and admissibility of
 // CG, DG and WDG at the root as a property (h(root) <= optimal SOC - root SOC, with
 // the optimum from the independent oracle).
+#include <algorithm>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 
 #include <rapidcheck.h>
@@ -185,4 +187,59 @@ TEST_CASE("heuristics: a WDG pair cut short at the parent is not searched again 
         CHECK(h.pair_solves() == (limited ? 1 : 2));
         if (!limited) CHECK(at_child == 3);  // exact: the pair's optimum is 15 - 12
     }
+}
+
+// Limits::root_paths (WDG's pair searches start from the CT node's two paths): the
+// search takes the given paths as its root plan, and any least-cost paths give the
+// same optimum. Here the given paths come from planning the agents in the reverse
+// order (another conflict-avoidance table, so often other paths of the same costs).
+TEST_CASE("search: root paths given to a search are its root plan, and the optimum is the same") {
+    rc::prop("solve with Limits::root_paths == solve without == the oracle", [] {
+        const test::TinyInstance t = *test::any_tiny_instance();
+        const mapfv::OracleResult oracle = mapfv::solve_optimal(to_mapfv(t.instance));
+        RC_PRE(oracle.status == mapfv::OracleStatus::optimal);
+        const int k = t.instance.num_agents();
+        Instance reversed = t.instance;
+        std::reverse(reversed.starts.begin(), reversed.starts.end());
+        std::reverse(reversed.goals.begin(), reversed.goals.end());
+        const DistanceTable reversed_distances(reversed);
+        const SolverConfig config = *config_from_name("WDG");
+        Limits plain;
+        Stats stats;
+        SearchContext ctx(reversed, reversed_distances, config, plain, stats);
+        const std::unique_ptr<CTNode> root = ctx.make_root({});
+        RC_ASSERT(root != nullptr);
+        // A node limit keeps the odd long search short (under the sanitizers); a search
+        // stopped there must still report a sound lower bound.
+        Limits given;
+        given.node_limit = plain.node_limit = 5000;
+        for (int a = k - 1; a >= 0; --a) given.root_paths.push_back(root->paths[a]);
+        const Result with = solve(t.instance, config, given);
+        const Result without = solve(t.instance, config, plain);
+        for (const Result* r : {&with, &without}) {
+            RC_ASSERT((r->status == SolveStatus::kOptimal || r->status == SolveStatus::kNodeLimit));
+            if (r->status == SolveStatus::kOptimal)
+                RC_ASSERT(r->soc == oracle.soc);
+            else
+                RC_ASSERT(r->lower_bound <= oracle.soc);
+        }
+        // Conflict-free given paths are the answer as they are (nothing replanned).
+        if (root->conflicts.empty()) {
+            RC_ASSERT(with.status == SolveStatus::kOptimal);
+            RC_ASSERT(with.stats.ct_expanded == 0);
+            for (int a = 0; a < k; ++a) RC_ASSERT(with.plan[a] == *given.root_paths[a]);
+        }
+    });
+}
+
+TEST_CASE("search: root paths for another number of agents are refused") {
+    const Instance inst = test::bundled("corridor-pocket", 2);
+    const DistanceTable distances(inst);
+    const SolverConfig config = *config_from_name("WDG");
+    Limits limits;
+    limits.root_paths = {std::make_shared<const Path>(Path{inst.starts[0]})};
+    Stats stats;
+    SearchContext ctx(inst, distances, config, limits, stats);
+    CHECK_THROWS_AS(ctx.make_root({}), std::invalid_argument);
+    CHECK_THROWS_WITH(ctx.make_root({}), "Limits::root_paths: 1 paths for 2 agents");
 }

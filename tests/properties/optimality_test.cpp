@@ -41,6 +41,9 @@ std::vector<std::string> variants_under_test() {
     // The open list with one order only (both orders are interleaved by default).
     names.push_back("WDG+hrct!one-order");
     names.push_back("ICBS!one-order");
+    // Conflicts of equal class by the earliest first (a hashed order by default).
+    names.push_back("WDG+hrct!earliest");
+    names.push_back("ICBS+h!earliest");
     // Corridor reasoning without pseudo-corridors (on by default with "+c").
     names.push_back("WDG+hrct!no-pseudo");
     // The paper's conflict order (head-on first) with corridor and target reasoning.
