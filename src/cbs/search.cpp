@@ -281,14 +281,12 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
             return kNumConflictClasses;
         return static_cast<int>(c.cls);
     };
-    auto before = [&](const Conflict& x, const Conflict& y) {
+    // `kx` and `ky` are the tie keys of x and y, each computed once per conflict.
+    auto before = [&](const Conflict& x, std::uint64_t kx, const Conflict& y, std::uint64_t ky) {
         if (prioritize && rank(x) != rank(y)) return rank(x) > rank(y);
         if (x.kind != y.kind) return x.kind > y.kind;  // target, corridor, rectangle, standard
         if (earliest && x.t != y.t) return x.t < y.t;
-        if (hashed) {
-            const auto kx = tie_key(x), ky = tie_key(y);
-            if (kx != ky) return kx < ky;
-        }
+        if (kx != ky) return kx < ky;
         if (x.a1 != y.a1) return x.a1 < y.a1;
         if (x.a2 != y.a2) return x.a2 < y.a2;
         if (x.type != y.type) return x.type < y.type;
@@ -297,8 +295,10 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
         return x.t < y.t;
     };
     const Conflict* best = &node.conflicts.front();
+    std::uint64_t best_key = hashed ? tie_key(*best) : 0;
     for (const Conflict& c : node.conflicts) {
-        if (before(c, *best)) best = &c;
+        const std::uint64_t key = hashed ? tie_key(c) : 0;
+        if (before(c, key, *best, best_key)) best = &c, best_key = key;
     }
     return *best;
 }

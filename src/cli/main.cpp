@@ -1,5 +1,7 @@
 // hocbs: the command-line program. Dispatches to one subcommand and maps outcomes to
 // exit codes (2 for bad input, with a one-line "file:line: message" on stderr).
+#include <malloc.h>
+
 #include <iostream>
 #include <vector>
 
@@ -10,6 +12,12 @@
 int main(int argc, char** argv) {
     // Children (bench runs, audited solvers, gnuplot) stop when hocbs is stopped.
     hocbs::children::stop_with_parent();
+    // A search frees and reallocates MDDs, paths and CT nodes all the time: glibc's
+    // default returns the heap's top to the kernel at 128 KB free and faults it back in
+    // (a tenth of the run on maze-32-32-2 random-4 k=20, docs/RESULTS.md). Up to 64 MB
+    // stay mapped; the peak resident memory is not raised by it.
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    mallopt(M_TOP_PAD, 16 << 20);
     CLI::App app{"hocbs: optimal multi-agent path finding with CBS and the head-on technique"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "hocbs 0.1.0");

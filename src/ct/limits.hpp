@@ -60,8 +60,8 @@ struct Limits {
     // Fault injection (tests): Budget::inject_allocation_failure on the solve's own
     // budget (0: none).
     std::uint64_t inject_allocation_failure = 0;
-    std::uint64_t seed =
-        0;  // mixed into the order among equal conflicts (every seed deterministic)
+    // Mixed into the order among equal conflicts (every seed deterministic).
+    std::uint64_t seed = 0;
     SplitObserver on_split;  // optional; not passed on to WDG's sub-searches
     // Self-check (tests): every conflict classification kept from a parent is
     // classified afresh and compared; mismatches are counted in

@@ -16,12 +16,23 @@ bool mdds_compatible(const Mdd& m1, const Mdd& m2) {
     // Pairs of MDD nodes (index in m1's level << 32 | index in m2's level) reachable
     // without a conflict, one depth at a time.
     std::vector<std::uint64_t> level{0}, next;
+    // Pairs already in `next`: a stamp per (ci, cj), this level's generation when present.
+    thread_local std::vector<std::uint32_t> stamp;
+    thread_local std::uint32_t generation = 0;
     for (int t = 0; t < depth; ++t) {
         const std::vector<Cell>& l1 = m1.level(t);
         const std::vector<Cell>& l2 = m2.level(t);
         const std::vector<Cell>& n1 = m1.level(t + 1);
         const std::vector<Cell>& n2 = m2.level(t + 1);
         next.clear();
+        // Wide levels (a product past 4 M pairs, 16 MB of stamps) are sorted instead.
+        const std::size_t width = n2.size();
+        const bool stamped = n1.size() * width <= (std::size_t{1} << 22);
+        if (stamped && stamp.size() < n1.size() * width) stamp.resize(n1.size() * width, 0);
+        if (stamped && ++generation == 0) {  // wrapped: wipe the stamps once
+            std::fill(stamp.begin(), stamp.end(), 0);
+            generation = 1;
+        }
         for (const std::uint64_t s : level) {
             const int i = static_cast<int>(s >> 32);
             const int j = static_cast<int>(s & 0xFFFFFFFFU);
@@ -33,14 +44,22 @@ bool mdds_compatible(const Mdd& m1, const Mdd& m2) {
                     const Cell ny = n2[cj];
                     if (nx == ny) continue;            // vertex conflict
                     if (nx == y && ny == x) continue;  // swap
+                    if (stamped) {
+                        std::uint32_t& seen = stamp[static_cast<std::size_t>(ci) * width +
+                                                    static_cast<std::size_t>(cj)];
+                        if (seen == generation) continue;
+                        seen = generation;
+                    }
                     next.push_back((static_cast<std::uint64_t>(ci) << 32) |
                                    static_cast<std::uint32_t>(cj));
                 }
             }
         }
         if (next.empty()) return false;
-        std::sort(next.begin(), next.end());
-        next.erase(std::unique(next.begin(), next.end()), next.end());
+        if (!stamped) {
+            std::sort(next.begin(), next.end());
+            next.erase(std::unique(next.begin(), next.end()), next.end());
+        }
         level.swap(next);
     }
     return true;

@@ -31,16 +31,21 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
     if (mark.size() < 2 * static_cast<std::size_t>(grid.num_cells()))
         mark.assign(2 * grid.num_cells(), -1);
 
-    std::vector<std::vector<int>> levels(cost + 1);          // state codes
-    std::vector<std::vector<int>> begin(cost), edges(cost);  // CSR of the moves, per level
-    levels[0] = {2 * start + static_cast<int>(left_after(false, start, 0))};
+    // The forward levels, flat (scratch per thread, no allocation once warm): the
+    // states of level t are codes[first[t] .. first[t + 1]); the moves of state s go to
+    // the states targets[out[s] .. out[s + 1]) (indices into `codes`).
+    thread_local std::vector<int> codes, first, out, targets;
+    thread_local std::vector<char> alive;
+    codes.clear(), first.clear(), out.clear(), targets.clear();
+    codes.push_back(2 * start + static_cast<int>(left_after(false, start, 0)));
+    first.push_back(0);
+    first.push_back(1);
     for (int t = 1; t <= cost; ++t) {
-        std::vector<int>& next = levels[t];
-        begin[t - 1].reserve(levels[t - 1].size() + 1);
-        for (const int code : levels[t - 1]) {
-            const Cell u = code >> 1;
-            const bool left = code & 1;
-            begin[t - 1].push_back(static_cast<int>(edges[t - 1].size()));
+        const int from = first[t - 1], to = first[t];
+        for (int s = from; s < to; ++s) {
+            const Cell u = codes[s] >> 1;
+            const bool left = codes[s] & 1;
+            out.push_back(static_cast<int>(targets.size()));
             auto consider = [&](Cell v) {
                 if (dist[v] > cost - t) return;
                 if (t == cost && v != goal) return;
@@ -49,57 +54,62 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
                 if (t == cost && !l) return;
                 const int c = 2 * v + static_cast<int>(l);
                 if (mark[c] < 0) {
-                    mark[c] = static_cast<int>(next.size());
-                    next.push_back(c);
+                    mark[c] = static_cast<int>(codes.size());
+                    codes.push_back(c);
                 }
-                edges[t - 1].push_back(mark[c]);
+                targets.push_back(mark[c]);
             };
             consider(u);
             for (Cell v : grid.neighbours(u)) consider(v);
         }
-        begin[t - 1].push_back(static_cast<int>(edges[t - 1].size()));
-        for (const int c : next) mark[c] = -1;
-        if (next.empty()) return mdd;
+        for (std::size_t i = static_cast<std::size_t>(to); i < codes.size(); ++i)
+            mark[codes[i]] = -1;
+        first.push_back(static_cast<int>(codes.size()));
+        if (first[t + 1] == first[t]) return mdd;
         if (budget) budget->check();  // here, where `mark` is clean again
     }
-    if (cost == 0 && !(levels[0][0] & 1)) return mdd;
+    out.push_back(static_cast<int>(targets.size()));
+    if (cost == 0 && !(codes[0] & 1)) return mdd;
     // Backward: keep states with a path to the last level.
-    std::vector<std::vector<char>> alive(cost + 1);
-    alive[cost].assign(levels[cost].size(), 1);
-    for (int t = cost - 1; t >= 0; --t) {
-        alive[t].assign(levels[t].size(), 0);
-        for (std::size_t i = 0; i < levels[t].size(); ++i) {
-            for (int e = begin[t][i]; e < begin[t][i + 1]; ++e) {
-                if (alive[t + 1][edges[t][e]]) {
-                    alive[t][i] = 1;
-                    break;
-                }
+    alive.assign(codes.size(), 0);
+    std::fill(alive.begin() + first[cost], alive.end(), 1);
+    for (int s = first[cost] - 1; s >= 0; --s) {
+        for (int e = out[s]; e < out[s + 1]; ++e) {
+            if (alive[targets[e]]) {
+                alive[s] = 1;
+                break;
             }
         }
     }
-    if (!alive[0][0]) return mdd;
+    if (!alive[0]) return mdd;
     // Project the live states onto cells: levels of sorted cells and the moves.
+    // `index[s]`: the index of live state s's cell in its level (`mark` is all -1 here
+    // and serves as the cell -> index map of one level at a time).
+    thread_local std::vector<int> index;
+    index.assign(codes.size(), -1);
     mdd.levels_.resize(cost + 1);
     for (int t = 0; t <= cost; ++t) {
         std::vector<Cell>& cells = mdd.levels_[t];
-        for (std::size_t i = 0; i < levels[t].size(); ++i)
-            if (alive[t][i]) cells.push_back(levels[t][i] >> 1);
+        for (int s = first[t]; s < first[t + 1]; ++s)
+            if (alive[s]) cells.push_back(codes[s] >> 1);
         std::sort(cells.begin(), cells.end());
         cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+        for (std::size_t i = 0; i < cells.size(); ++i) mark[cells[i]] = static_cast<int>(i);
+        for (int s = first[t]; s < first[t + 1]; ++s)
+            if (alive[s]) index[s] = mark[codes[s] >> 1];
+        for (const Cell c : cells) mark[c] = -1;
     }
     mdd.child_begin_.resize(cost);
     mdd.child_.resize(cost);
-    std::vector<std::uint64_t> moves;  // (from index << 32) | to index
+    thread_local std::vector<std::uint64_t> moves;  // (from index << 32) | to index
     for (int t = 0; t < cost; ++t) {
         moves.clear();
-        for (std::size_t i = 0; i < levels[t].size(); ++i) {
-            if (!alive[t][i]) continue;
-            const auto from = static_cast<std::uint64_t>(mdd.index_of(levels[t][i] >> 1, t));
-            for (int e = begin[t][i]; e < begin[t][i + 1]; ++e) {
-                const int c = edges[t][e];
-                if (alive[t + 1][c])
-                    moves.push_back(from << 32 | static_cast<std::uint32_t>(
-                                                     mdd.index_of(levels[t + 1][c] >> 1, t + 1)));
+        for (int s = first[t]; s < first[t + 1]; ++s) {
+            if (!alive[s]) continue;
+            const auto from = static_cast<std::uint64_t>(index[s]);
+            for (int e = out[s]; e < out[s + 1]; ++e) {
+                const int c = targets[e];
+                if (alive[c]) moves.push_back(from << 32 | static_cast<std::uint32_t>(index[c]));
             }
         }
         std::sort(moves.begin(), moves.end());

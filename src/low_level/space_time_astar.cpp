@@ -2,6 +2,7 @@
 #include "low_level/space_time_astar.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cstdint>
 #include <queue>
@@ -26,12 +27,19 @@ struct Node {
 };
 
 // State key -> node index, open addressing with generation stamps so that clearing
-// between searches costs nothing (one per thread, reused by every search).
+// between searches costs nothing (one per thread, reused by every search). A slot holds
+// its key, value and stamp together: a probe touches one cache line.
 class StateIndex {
   public:
     void clear() {
+        // A table grown by one big search is cut back when the last search used a
+        // small part of it: probes into a big table miss the cache.
+        if (slots_.size() > (std::size_t{1} << 16) && 64 * size_ < slots_.size()) {
+            slots_ = std::vector<Slot>(std::bit_ceil(std::max<std::size_t>(1024, 4 * size_)));
+            generation_ = 0;
+        }
         if (++generation_ == 0) {  // wrapped: wipe the stamps once
-            std::fill(stamp_.begin(), stamp_.end(), 0);
+            for (Slot& slot : slots_) slot.stamp = 0;
             generation_ = 1;
         }
         size_ = 0;
@@ -41,23 +49,29 @@ class StateIndex {
     void set_budget(Budget* budget) { budget_ = budget; }
     // The slot of `key`: its value (node index) if present, else -1 and a slot to fill.
     int* find_or_slot(std::uint64_t key, bool& present) {
-        if (2 * (size_ + 1) > stamp_.size()) grow();
-        std::size_t i = hash(key) & (stamp_.size() - 1);
-        while (stamp_[i] == generation_) {
-            if (keys_[i] == key) {
+        if (2 * (size_ + 1) > slots_.size()) grow();
+        const std::size_t mask = slots_.size() - 1;
+        std::size_t i = hash(key) & mask;
+        while (slots_[i].stamp == generation_) {
+            if (slots_[i].key == key) {
                 present = true;
-                return &values_[i];
+                return &slots_[i].value;
             }
-            i = (i + 1) & (stamp_.size() - 1);
+            i = (i + 1) & mask;
         }
         present = false;
-        stamp_[i] = generation_;
-        keys_[i] = key;
+        slots_[i].stamp = generation_;
+        slots_[i].key = key;
         ++size_;
-        return &values_[i];
+        return &slots_[i].value;
     }
 
   private:
+    struct Slot {
+        std::uint64_t key = 0;
+        int value = 0;
+        std::uint32_t stamp = 0;
+    };
     static std::size_t hash(std::uint64_t x) {
         x ^= x >> 33;
         x *= 0xFF51AFD7ED558CCDULL;
@@ -65,30 +79,74 @@ class StateIndex {
         return static_cast<std::size_t>(x);
     }
     void grow() {
-        const std::size_t capacity = std::max<std::size_t>(1024, 2 * stamp_.size());
-        std::vector<std::uint64_t> keys(capacity);
-        std::vector<int> values(capacity);
-        std::vector<std::uint32_t> stamp(capacity, 0);
-        for (std::size_t i = 0; i < stamp_.size(); ++i) {
+        const std::size_t capacity = std::max<std::size_t>(1024, 2 * slots_.size());
+        std::vector<Slot> slots(capacity);
+        for (std::size_t i = 0; i < slots_.size(); ++i) {
             if (budget_ && (i & 0xFFFF) == 0) budget_->check();
-            if (stamp_[i] != generation_) continue;
-            std::size_t j = hash(keys_[i]) & (capacity - 1);
-            while (stamp[j] == 1) j = (j + 1) & (capacity - 1);
-            stamp[j] = 1;
-            keys[j] = keys_[i];
-            values[j] = values_[i];
+            if (slots_[i].stamp != generation_) continue;
+            std::size_t j = hash(slots_[i].key) & (capacity - 1);
+            while (slots[j].stamp == 1) j = (j + 1) & (capacity - 1);
+            slots[j] = {slots_[i].key, slots_[i].value, 1};
         }
-        keys_.swap(keys);
-        values_.swap(values);
-        stamp_.swap(stamp);
+        slots_.swap(slots);
         generation_ = 1;
     }
-    std::vector<std::uint64_t> keys_;
-    std::vector<int> values_;
-    std::vector<std::uint32_t> stamp_;
+    std::vector<Slot> slots_;
     std::uint32_t generation_ = 1;
     std::size_t size_ = 0;
     Budget* budget_ = nullptr;
+};
+
+// The open list of find_path: a 4-ary min-heap of (packed order key, node index).
+// Node indices are unique, so (key, index) is a total order and the pops come out in
+// the same order as from any other heap; four children per node make it shallower
+// (a pop is the search's costliest step).
+class OpenList {
+  public:
+    struct Entry {
+        std::uint64_t key;
+        int id;
+    };
+    void clear() { heap_.clear(); }
+    bool empty() const { return heap_.empty(); }
+    void push(Entry e) {
+        std::size_t i = heap_.size();
+        heap_.push_back(e);
+        while (i > 0) {
+            const std::size_t parent = (i - 1) / 4;
+            if (!before(e, heap_[parent])) break;
+            heap_[i] = heap_[parent];
+            i = parent;
+        }
+        heap_[i] = e;
+    }
+    int pop() {
+        const int top = heap_.front().id;
+        const Entry last = heap_.back();
+        heap_.pop_back();
+        const std::size_t n = heap_.size();
+        if (n == 0) return top;
+        std::size_t i = 0;
+        for (;;) {
+            const std::size_t first = 4 * i + 1;
+            if (first >= n) break;
+            std::size_t best = first;
+            const std::size_t end = std::min(first + 4, n);
+            for (std::size_t c = first + 1; c < end; ++c)
+                if (before(heap_[c], heap_[best])) best = c;
+            if (!before(heap_[best], last)) break;
+            heap_[i] = heap_[best];
+            i = best;
+        }
+        heap_[i] = last;
+        return top;
+    }
+
+  private:
+    static bool before(const Entry& a, const Entry& b) {
+        return a.key != b.key ? a.key < b.key : a.id < b.id;
+    }
+    std::vector<Entry> heap_;
 };
 
 }  // namespace
@@ -106,22 +164,33 @@ int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from,
     // dropping the earlier one then returned an arrival too late, which is unsound for
     // the corridor ranges built on it: proofs/README.md, "earliest_arrival".)
     const int settle = ct.last_constrained_time() + 1;
-    std::unordered_map<std::uint64_t, int> best;  // merged state -> earliest time seen
+    // Merged state -> earliest time seen, and the open list: scratch reused across
+    // calls on this thread (the corridor reasoning asks this at many CT nodes).
+    thread_local StateIndex best;
+    best.clear();
     auto key = [&](Cell c, int t) {
         return static_cast<std::uint64_t>(c) * static_cast<std::uint64_t>(settle + 1) +
                static_cast<std::uint64_t>(std::min(t, settle));
     };
     // Smallest t + dist first, then the later t (deeper).
     using Item = std::tuple<int, int, Cell>;  // (f, -t, cell)
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-    open.push({dist[start], 0, start});
-    best.emplace(key(start, 0), 0);
+    thread_local std::vector<Item> open;
+    open.clear();
+    auto push = [&](const Item& item) {
+        open.push_back(item);
+        std::push_heap(open.begin(), open.end(), std::greater<>());
+    };
+    push({dist[start], 0, start});
+    bool present = false;
+    *best.find_or_slot(key(start, 0), present) = 0;
     long long expansions = 0;
     while (!open.empty()) {
-        const Cell c = std::get<2>(open.top());
-        const int now = -std::get<1>(open.top());
-        open.pop();
-        if (best.at(key(c, now)) < now) continue;  // reached earlier since: stale
+        std::pop_heap(open.begin(), open.end(), std::greater<>());
+        const Cell c = std::get<2>(open.back());
+        const int now = -std::get<1>(open.back());
+        open.pop_back();
+        if (*best.find_or_slot(key(c, now), present) < now)
+            continue;  // reached earlier since: stale
         // Popped in order of t + dist (a consistent heuristic), so the first time the
         // target comes out is the earliest arrival.
         if (c == target) return now;
@@ -131,12 +200,11 @@ int earliest_arrival(const Grid& grid, Cell start, Cell target, Cell skip_from,
             if (next == target && c == skip_from) return;
             if (!ct.move_allowed(c, next, t)) return;
             if (dist[next] >= DistanceTable::kUnreachable) return;
-            const auto [it, fresh] = best.emplace(key(next, t), t);
-            if (!fresh) {
-                if (it->second <= t) return;
-                it->second = t;
-            }
-            open.push({t + dist[next], -t, next});
+            bool seen = false;
+            int* earliest = best.find_or_slot(key(next, t), seen);
+            if (seen && *earliest <= t) return;
+            *earliest = t;
+            push({t + dist[next], -t, next});
         };
         step(c);
         for (Cell n : grid.neighbours(c)) step(n);
@@ -220,22 +288,15 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
 
     // Scratch reused across searches on this thread (no allocation once warm).
     thread_local std::vector<Node> nodes;
-    // The open list: a binary heap of (packed order key, node index), smallest first.
-    // The key orders by f, then fewer conflicts, then deeper (conflicts and depth
-    // saturate, which only coarsens ties); equal keys go older first.
-    struct Entry {
-        std::uint64_t key;
-        int id;
-    };
-    thread_local std::vector<Entry> heap;
+    // The open list, smallest (packed order key, node index) first. The key orders by
+    // f, then fewer conflicts, then deeper (conflicts and depth saturate, which only
+    // coarsens ties); equal keys go older first.
+    thread_local OpenList heap;
     thread_local StateIndex seen;
     nodes.clear();
     heap.clear();
     seen.clear();
     seen.set_budget(req.budget);
-    auto after = [](const Entry& a, const Entry& b) {  // heap order: true if a after b
-        return a.key != b.key ? a.key > b.key : a.id > b.id;
-    };
     auto order_key = [](int f, int conflicts, int t) {
         constexpr std::uint64_t kConflictMax = (1U << 20) - 1, kDepthMax = (1U << 24) - 1;
         const std::uint64_t c =
@@ -264,16 +325,13 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
         nodes.push_back({c, t, f, conflicts, parent, waited});
         const int id = static_cast<int>(nodes.size()) - 1;
         *slot = id;
-        heap.push_back({order_key(f, conflicts, t), id});
-        std::push_heap(heap.begin(), heap.end(), after);
+        heap.push({order_key(f, conflicts, t), id});
         ++stats.generated;
     };
 
     push(req.start, 0, 0, -1, false);
     while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), after);
-        const int id = heap.back().id;
-        heap.pop_back();
+        const int id = heap.pop();
         if (nodes[id].stale) continue;
         if (req.budget) req.budget->poll();
         nodes[id].closed = true;

@@ -48,29 +48,32 @@ std::vector<Candidate> exits(const Grid& grid, const Path& path, const Mdd& mdd,
 
 int sign(int x) { return (x > 0) - (x < 0); }
 
-// The cells a barrier forbids: cells[d] at time t_end - d (constraint.hpp).
+// The cells a barrier forbids: cell(d) at time t_end - d (constraint.hpp), for d from
+// 0 to `last`. Computed on demand: this runs for every box of every vertex conflict
+// classified, so it allocates nothing.
 struct BarrierCells {
-    int t_end = 0;
-    std::vector<Cell> cells;
-    BarrierCells(const Grid& grid, const Constraint& b) : t_end(b.t) {
-        const Point from = grid.point(b.cell), to = grid.point(b.cell2);
-        const int dx = (from.x > to.x) - (from.x < to.x), dy = (from.y > to.y) - (from.y < to.y);
+    const Grid& grid;
+    int t_end = 0, last = -1, dx = 0, dy = 0;
+    Point to;
+    BarrierCells(const Grid& g, const Constraint& b) : grid(g), t_end(b.t) {
+        const Point from = grid.point(b.cell);
+        to = grid.point(b.cell2);
+        dx = (from.x > to.x) - (from.x < to.x), dy = (from.y > to.y) - (from.y < to.y);
         const int len = std::abs(from.x - to.x) + std::abs(from.y - to.y);
-        for (int d = 0; d <= len && t_end - d >= 0; ++d)
-            cells.push_back(grid.cell(to.x + d * dx, to.y + d * dy));
+        last = std::min(len, t_end);
     }
+    Cell cell(int d) const { return grid.cell(to.x + d * dx, to.y + d * dy); }
     bool forbids(Cell v, int t) const {
         const int d = t_end - t;
-        return d >= 0 && d < static_cast<int>(cells.size()) &&
-               cells[static_cast<std::size_t>(d)] == v;
+        return d >= 0 && d <= last && cell(d) == v;
     }
 };
 
 // Does the barrier forbid a cell of the agent's path (which stays at its last cell)?
 bool cuts_path(const Grid& grid, const Path& path, const Constraint& barrier) {
     const BarrierCells b(grid, barrier);
-    for (std::size_t d = 0; d < b.cells.size(); ++d)
-        if (cell_at(path, b.t_end - static_cast<int>(d)) == b.cells[d]) return true;
+    for (int d = 0; d <= b.last; ++d)
+        if (cell_at(path, b.t_end - d) == b.cell(d)) return true;
     return false;
 }
 
@@ -232,8 +235,13 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
             boxes.emplace_back(*r, frame);
         }
     // Largest first; segments of different entrances and exits often give the same box.
-    std::stable_sort(boxes.begin(), boxes.end(),
-                     [](const auto& x, const auto& y) { return x.first.area > y.first.area; });
+    // (The order is sorted, not the boxes: they are big.)
+    std::vector<int> order(boxes.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+        return boxes[static_cast<std::size_t>(x)].first.area >
+               boxes[static_cast<std::size_t>(y)].first.area;
+    });
     // The class: does each barrier cut every MDD path of its agent? (Memoised per
     // barrier: the MDD walk is the costly part.)
     std::vector<std::pair<Constraint, bool>> cut_memo;
@@ -256,7 +264,8 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
         if (x.cls != y.cls) return x.cls > y.cls;
         return x.area > y.area;
     };
-    for (auto& [r, frame] : boxes) {
+    for (const int i : order) {
+        auto& [r, frame] = boxes[static_cast<std::size_t>(i)];
         const bool h1 = frame.a1_horizontal;
         r.guard1 = r.ts1 > 0 && !unguarded &&
                    !on_schedule(grid, ctx.distances_from_start(c.a1), frame, h1);

@@ -404,6 +404,58 @@ TEST_CASE("low level: no path is reported, not looped on") {
     CHECK_FALSE(find_path(r2, stats));
 }
 
+TEST_CASE("low level: small searches after a big one answer as before (the reused table)") {
+    // find_path reuses its state table across searches on a thread, and cuts it back
+    // after a big search when the next one is small. Small searches must not see it.
+    std::mt19937 rng(7);
+    struct Small {
+        Grid grid;
+        Cell start, goal;
+        std::vector<Constraint> constraints;
+    };
+    std::vector<Small> cases;
+    for (int i = 0; i < 40; ++i) {
+        std::vector<bool> blocked(25);
+        for (std::size_t b = 0; b < blocked.size(); ++b) blocked[b] = rng() % 5 == 0;
+        const Cell s = static_cast<Cell>(rng() % 25), g = static_cast<Cell>(rng() % 25);
+        blocked[static_cast<std::size_t>(s)] = blocked[static_cast<std::size_t>(g)] = false;
+        Small c{Grid(5, 5, blocked), s, g, {}};
+        for (int k = 0; k < 4; ++k)
+            c.constraints.push_back(
+                Constraint::vertex(0, static_cast<Cell>(rng() % 25), static_cast<int>(rng() % 8)));
+        cases.push_back(std::move(c));
+    }
+    auto solve_small = [&] {
+        std::vector<int> costs;
+        for (const Small& c : cases) {
+            const std::vector<int> dist = bfs_distances(c.grid, c.goal);
+            ConstraintTable table(c.grid, c.goal);
+            for (const Constraint& k : c.constraints) table.add(k);
+            PathRequest req{&c.grid, c.start, c.goal, &dist, &table, nullptr, 0};
+            LowLevelStats stats;
+            const std::optional<Path> p = find_path(req, stats);
+            costs.push_back(p ? path_cost(*p, c.goal) : -1);
+        }
+        return costs;
+    };
+    const std::vector<int> before = solve_small();
+    // The big one: a 40x40 open grid whose goal is shut off until t=200, searched up to
+    // cost 120 (no path): every state it can reach is expanded.
+    const Grid big(40, 40, std::vector<bool>(1600, false));
+    const Cell goal = big.cell(39, 39);
+    const std::vector<int> dist = bfs_distances(big, goal);
+    ConstraintTable table(big, goal);
+    table.add(Constraint::range(0, big.cell(38, 39), 0, 200));
+    table.add(Constraint::range(0, big.cell(39, 38), 0, 200));
+    PathRequest req{&big, big.cell(0, 0), goal, &dist, &table, nullptr, 0};
+    req.max_cost = 120;
+    LowLevelStats stats;
+    CHECK_FALSE(find_path(req, stats));
+    CHECK(stats.expanded > 40000);  // big enough to be cut back afterwards
+    CHECK(solve_small() == before);
+    CHECK(solve_small() == before);
+}
+
 TEST_CASE("conflict-avoidance table: removing a path undoes adding it") {
     const Path a = {0, 1, 2, 3};
     const Path b = {5, 1, 1, 0};
