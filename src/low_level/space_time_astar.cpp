@@ -60,8 +60,7 @@ class StateIndex {
             i = (i + 1) & mask;
         }
         present = false;
-        slots_[i].stamp = generation_;
-        slots_[i].key = key;
+        slots_[i] = {key, -1, generation_};
         ++size_;
         return &slots_[i].value;
     }
@@ -97,56 +96,94 @@ class StateIndex {
     Budget* budget_ = nullptr;
 };
 
-// The open list of find_path: a 4-ary min-heap of (packed order key, node index).
-// Node indices are unique, so (key, index) is a total order and the pops come out in
-// the same order as from any other heap; four children per node make it shallower
-// (a pop is the search's costliest step).
+// The open list of find_path, smallest (packed order key, node index) first; the key's
+// top bits are f. Node indices are unique, so this is a total order and the pops come
+// out the same from any correct structure. Entries are kept in buckets by f: only the
+// bucket of the smallest f is a heap (4-ary: shallower), the others are plain vectors
+// made a heap when their turn comes. Most entries of a search are never popped (it ends
+// at the optimal f), and those cost one append instead of a climb through a big heap.
 class OpenList {
   public:
     struct Entry {
         std::uint64_t key;
         int id;
     };
-    void clear() { heap_.clear(); }
-    bool empty() const { return heap_.empty(); }
+    static constexpr int kKeyShift = 44;  // f = key >> kKeyShift
+    void clear() {
+        for (std::size_t b = lowest_; b < used_; ++b) buckets_[b].clear();
+        lowest_ = current_ = used_ = size_ = 0;
+    }
+    bool empty() const { return size_ == 0; }
     void push(Entry e) {
-        std::size_t i = heap_.size();
-        heap_.push_back(e);
-        while (i > 0) {
-            const std::size_t parent = (i - 1) / 4;
-            if (!before(e, heap_[parent])) break;
-            heap_[i] = heap_[parent];
-            i = parent;
+        const auto b = static_cast<std::size_t>(e.key >> kKeyShift);  // f
+        if (b >= buckets_.size()) buckets_.resize(b + 1);
+        if (size_ == 0 && used_ == 0) lowest_ = current_ = b;  // the search's first entry
+        lowest_ = std::min(lowest_, b);
+        used_ = std::max(used_, b + 1);
+        ++size_;
+        std::vector<Entry>& bucket = buckets_[b];
+        if (b > current_) {
+            bucket.push_back(e);
+        } else if (b == current_) {
+            sift_up(bucket, e);
+        } else {  // below the current f (not for a consistent heuristic): its turn now
+            current_ = b;
+            bucket.push_back(e);
+            heapify(bucket);
         }
-        heap_[i] = e;
     }
     int pop() {
-        const int top = heap_.front().id;
-        const Entry last = heap_.back();
-        heap_.pop_back();
-        const std::size_t n = heap_.size();
-        if (n == 0) return top;
-        std::size_t i = 0;
-        for (;;) {
-            const std::size_t first = 4 * i + 1;
-            if (first >= n) break;
-            std::size_t best = first;
-            const std::size_t end = std::min(first + 4, n);
-            for (std::size_t c = first + 1; c < end; ++c)
-                if (before(heap_[c], heap_[best])) best = c;
-            if (!before(heap_[best], last)) break;
-            heap_[i] = heap_[best];
-            i = best;
+        while (buckets_[current_].empty()) {
+            ++current_;
+            heapify(buckets_[current_]);
         }
-        heap_[i] = last;
-        return top;
+        --size_;
+        return pop_from(buckets_[current_]);
     }
 
   private:
     static bool before(const Entry& a, const Entry& b) {
         return a.key != b.key ? a.key < b.key : a.id < b.id;
     }
-    std::vector<Entry> heap_;
+    static void sift_up(std::vector<Entry>& heap, Entry e) {
+        std::size_t i = heap.size();
+        heap.push_back(e);
+        while (i > 0) {
+            const std::size_t parent = (i - 1) / 4;
+            if (!before(e, heap[parent])) break;
+            heap[i] = heap[parent];
+            i = parent;
+        }
+        heap[i] = e;
+    }
+    static void sift_down(std::vector<Entry>& heap, std::size_t i, Entry e) {
+        const std::size_t n = heap.size();
+        for (;;) {
+            const std::size_t first = 4 * i + 1;
+            if (first >= n) break;
+            std::size_t best = first;
+            const std::size_t end = std::min(first + 4, n);
+            for (std::size_t c = first + 1; c < end; ++c)
+                if (before(heap[c], heap[best])) best = c;
+            if (!before(heap[best], e)) break;
+            heap[i] = heap[best];
+            i = best;
+        }
+        heap[i] = e;
+    }
+    static void heapify(std::vector<Entry>& heap) {
+        if (heap.size() < 2) return;
+        for (std::size_t i = (heap.size() - 2) / 4 + 1; i-- > 0;) sift_down(heap, i, heap[i]);
+    }
+    static int pop_from(std::vector<Entry>& heap) {
+        const int top = heap.front().id;
+        const Entry last = heap.back();
+        heap.pop_back();
+        if (!heap.empty()) sift_down(heap, 0, last);
+        return top;
+    }
+    std::vector<std::vector<Entry>> buckets_;  // by f; [lowest_, used_) used by this search
+    std::size_t lowest_ = 0, current_ = 0, used_ = 0, size_ = 0;
 };
 
 }  // namespace
@@ -303,10 +340,15 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
             std::min<std::uint64_t>(static_cast<std::uint64_t>(conflicts), kConflictMax);
         const std::uint64_t d =
             kDepthMax - std::min<std::uint64_t>(static_cast<std::uint64_t>(t), kDepthMax);
-        return (static_cast<std::uint64_t>(f) << 44) | (c << 24) | d;
+        return (static_cast<std::uint64_t>(f) << OpenList::kKeyShift) | (c << 24) | d;
     };
 
     auto push = [&](Cell c, int t, int conflicts, int parent, bool waited) {
+        // Above the bound the state is dropped before it takes a slot: a slot taken and
+        // left without a node index would be found later with the value a former
+        // search left there (the table is reused), and that node marked stale.
+        const int f = std::max(t + heuristic(c, t), req.min_cost);
+        if (f > req.max_cost) return;
         bool present = false;
         int* slot = seen.find_or_slot(state_key(c, t, waited), present);
         if (present) {
@@ -315,13 +357,12 @@ std::optional<Path> find_path(const PathRequest& req, LowLevelStats& stats) {
             // many states tie at f = min_cost and go deeper first, so a later time can be
             // expanded before an earlier one; dropping the earlier one then answered a
             // cost too high, found by mapf-certify: 98 for 97 on maze-32-32-2.)
+            assert(*slot >= 0 && *slot < static_cast<int>(nodes.size()));
             Node& old = nodes[*slot];
             if (old.closed ? old.t <= t : (old.t < t || (old.t == t && old.conflicts <= conflicts)))
                 return;
             old.stale = true;
         }
-        const int f = std::max(t + heuristic(c, t), req.min_cost);
-        if (f > req.max_cost) return;
         nodes.push_back({c, t, f, conflicts, parent, waited});
         const int id = static_cast<int>(nodes.size()) - 1;
         *slot = id;

@@ -404,6 +404,55 @@ TEST_CASE("low level: no path is reported, not looped on") {
     CHECK_FALSE(find_path(r2, stats));
 }
 
+TEST_CASE("low level: bounded searches answer as BFS does (fixed sweep of bounds)") {
+    // A state above max_cost once took a slot of the reused state table and left it
+    // without a node index; reached again from another parent, it was taken for the
+    // node a former search had left in that slot, which could be marked stale (a
+    // state lost: has_path_within could answer no wrongly). It showed as node counts
+    // that changed with the table's size (Berlin_1_256 random-2 k=175, head-on
+    // questions with bounds 73..74). A new slot now holds -1, and the old code fails
+    // the assertion in find_path on the first of these cases (Debug builds).
+    std::mt19937 rng(11);
+    int checked = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const int w = 2 + static_cast<int>(rng() % 5), h = 2 + static_cast<int>(rng() % 5);
+        std::vector<bool> blocked(static_cast<std::size_t>(w * h));
+        for (std::size_t b = 0; b < blocked.size(); ++b) blocked[b] = rng() % 5 == 0;
+        const Cell s = static_cast<Cell>(rng() % static_cast<unsigned>(w * h));
+        const Cell g = static_cast<Cell>(rng() % static_cast<unsigned>(w * h));
+        blocked[static_cast<std::size_t>(s)] = blocked[static_cast<std::size_t>(g)] = false;
+        RandomCase c{Grid(w, h, blocked), s, g, {}};
+        const int n = static_cast<int>(rng() % 6);
+        for (int k = 0; k < n; ++k) {
+            const Cell v = static_cast<Cell>(rng() % static_cast<unsigned>(w * h));
+            const int t = static_cast<int>(rng() % 6);
+            c.constraints.push_back(Constraint::vertex(0, v, t));
+        }
+        const int expected = brute_force_cost(c, 30);
+        const std::vector<int> dist = bfs_distances(c.grid, c.goal);
+        ConstraintTable table(c.grid, c.goal);
+        for (const Constraint& k : c.constraints) table.add(k);
+        // Lower bounds at or below the optimum (has_path_within passes one), upper
+        // bounds around it.
+        const int known = expected < 0 ? 8 : expected;
+        for (int lower : {0, known / 2, known - 1, known})
+            for (int extra : {-1, 0, 1, 2, 3, 5}) {
+                const int bound = std::max(0, known + extra);
+                PathRequest req{&c.grid, c.start,           c.goal, &dist, &table,
+                                nullptr, std::max(0, lower)};
+                req.max_cost = bound;
+                LowLevelStats stats;
+                const std::optional<Path> p = find_path(req, stats);
+                INFO("case " << i << " bounds " << lower << ".." << bound << " optimum "
+                             << expected);
+                REQUIRE(p.has_value() == (expected >= 0 && expected <= bound));
+                if (p) REQUIRE(path_cost(*p, c.goal) == expected);
+                ++checked;
+            }
+    }
+    CHECK(checked == 72000);
+}
+
 TEST_CASE("low level: small searches after a big one answer as before (the reused table)") {
     // find_path reuses its state table across searches on a thread, and cuts it back
     // after a big search when the next one is small. Small searches must not see it.
