@@ -275,10 +275,26 @@ void SearchContext::update_conflicts(CTNode& node, const std::vector<Conflict>& 
             node.conflicts.push_back(copy);
         }
     }
+    // Two paths conflict only where the second visits a cell of the first (a swap too:
+    // it enters a cell the first left), so paths that share no cell are not compared
+    // step by step. The cells of a's path are marked with a stamp of this call.
+    thread_local std::vector<std::uint32_t> mark;
+    thread_local std::uint32_t stamp = 0;
+    if (mark.size() < static_cast<std::size_t>(instance_.grid.num_cells()))
+        mark.assign(static_cast<std::size_t>(instance_.grid.num_cells()), 0);
     for (int a : replanned) {
+        if (++stamp == 0) {  // wrapped: wipe the marks once
+            std::fill(mark.begin(), mark.end(), 0);
+            stamp = 1;
+        }
+        for (const Cell v : node.path(a)) mark[static_cast<std::size_t>(v)] = stamp;
         for (int b = 0; b < num_agents(); ++b) {
             if (b == a || (changed[b] && b < a)) continue;
             budget().poll();
+            const Path& pb = node.path(b);
+            if (std::none_of(pb.begin(), pb.end(),
+                             [&](Cell v) { return mark[static_cast<std::size_t>(v)] == stamp; }))
+                continue;
             const int lo = std::min(a, b);
             const int hi = std::max(a, b);
             for (const Conflict& c : find_conflicts(lo, node.path(lo), hi, node.path(hi)))
