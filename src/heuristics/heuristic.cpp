@@ -20,10 +20,10 @@ bool mdds_compatible(const Mdd& m1, const Mdd& m2) {
     thread_local std::vector<std::uint32_t> stamp;
     thread_local std::uint32_t generation = 0;
     for (int t = 0; t < depth; ++t) {
-        const std::vector<Cell>& l1 = m1.level(t);
-        const std::vector<Cell>& l2 = m2.level(t);
-        const std::vector<Cell>& n1 = m1.level(t + 1);
-        const std::vector<Cell>& n2 = m2.level(t + 1);
+        const std::span<const Cell> l1 = m1.level(t);
+        const std::span<const Cell> l2 = m2.level(t);
+        const std::span<const Cell> n1 = m1.level(t + 1);
+        const std::span<const Cell> n2 = m2.level(t + 1);
         next.clear();
         // Wide levels (a product past 4 M pairs, 16 MB of stamps) are sorted instead.
         const std::size_t width = n2.size();

@@ -87,20 +87,25 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
     // and serves as the cell -> index map of one level at a time).
     thread_local std::vector<int> index;
     index.assign(codes.size(), -1);
-    mdd.levels_.resize(cost + 1);
+    mdd.level_start_.reserve(static_cast<std::size_t>(cost) + 2);
+    mdd.level_start_.push_back(0);
     for (int t = 0; t <= cost; ++t) {
-        std::vector<Cell>& cells = mdd.levels_[t];
+        std::vector<Cell>& cells = mdd.cells_;
+        const std::size_t from = cells.size();
         for (int s = first[t]; s < first[t + 1]; ++s)
             if (alive[s]) cells.push_back(codes[s] >> 1);
-        std::sort(cells.begin(), cells.end());
-        cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-        for (std::size_t i = 0; i < cells.size(); ++i) mark[cells[i]] = static_cast<int>(i);
+        std::sort(cells.begin() + static_cast<long>(from), cells.end());
+        cells.erase(std::unique(cells.begin() + static_cast<long>(from), cells.end()), cells.end());
+        for (std::size_t i = from; i < cells.size(); ++i)
+            mark[cells[i]] = static_cast<int>(i - from);
         for (int s = first[t]; s < first[t + 1]; ++s)
             if (alive[s]) index[s] = mark[codes[s] >> 1];
-        for (const Cell c : cells) mark[c] = -1;
+        for (std::size_t i = from; i < cells.size(); ++i) mark[cells[i]] = -1;
+        mdd.level_start_.push_back(static_cast<int>(cells.size()));
     }
-    mdd.child_begin_.resize(cost);
-    mdd.child_.resize(cost);
+    // Successor counts per node, then their prefix sums: the moves of each level come
+    // sorted by source, so the children go in node order.
+    mdd.child_begin_.assign(static_cast<std::size_t>(mdd.level_start_[cost]) + 1, 0);
     thread_local std::vector<std::uint64_t> moves;  // (from index << 32) | to index
     for (int t = 0; t < cost; ++t) {
         moves.clear();
@@ -114,25 +119,19 @@ Mdd Mdd::build(const Grid& grid, Cell start, Cell goal, int cost, const std::vec
         }
         std::sort(moves.begin(), moves.end());
         moves.erase(std::unique(moves.begin(), moves.end()), moves.end());
-        std::vector<int>& cb = mdd.child_begin_[t];
-        std::vector<int>& ch = mdd.child_[t];
-        cb.assign(mdd.levels_[t].size() + 1, 0);
-        ch.reserve(moves.size());
+        const auto base = static_cast<std::size_t>(mdd.level_start_[t]);
         for (const std::uint64_t m : moves) {
-            ++cb[(m >> 32) + 1];
-            ch.push_back(static_cast<int>(m & 0xFFFFFFFFU));
+            ++mdd.child_begin_[base + (m >> 32) + 1];
+            mdd.child_.push_back(static_cast<int>(m & 0xFFFFFFFFU));
         }
-        for (std::size_t i = 1; i < cb.size(); ++i) cb[i] += cb[i - 1];
     }
+    for (std::size_t g = 1; g < mdd.child_begin_.size(); ++g)
+        mdd.child_begin_[g] += mdd.child_begin_[g - 1];
     return mdd;
 }
 
-const std::vector<Cell>& Mdd::level(int t) const {
-    return t < static_cast<int>(levels_.size()) ? levels_[t] : goal_level_;
-}
-
 int Mdd::index_of(Cell v, int t) const {
-    const std::vector<Cell>& l = level(t);
+    const std::span<const Cell> l = level(t);
     auto it = std::lower_bound(l.begin(), l.end(), v);
     return (it != l.end() && *it == v) ? static_cast<int>(it - l.begin()) : -1;
 }
@@ -141,7 +140,7 @@ bool Mdd::contains(Cell v, int t) const { return !empty() && index_of(v, t) >= 0
 
 bool Mdd::singleton_at(Cell v, int t) const {
     if (empty()) return false;
-    const std::vector<Cell>& l = level(t);
+    const std::span<const Cell> l = level(t);
     return l.size() == 1 && l[0] == v;
 }
 
@@ -176,10 +175,6 @@ bool Mdd::unchanged_by(const Constraint& c) const {
     }
 }
 
-long long Mdd::size() const {
-    long long n = 0;
-    for (const auto& l : levels_) n += static_cast<long long>(l.size());
-    return n;
-}
+long long Mdd::size() const { return static_cast<long long>(cells_.size()); }
 
 }  // namespace hocbs

@@ -28,11 +28,16 @@ class Mdd {
                      const std::vector<int>& distance_to_goal, const ConstraintTable& constraints,
                      Budget* budget = nullptr);
 
-    bool empty() const { return levels_.empty(); }
+    bool empty() const { return cells_.empty(); }
     int cost() const { return cost_; }
     Cell goal() const { return goal_; }
     // Cells at depth t, sorted; for t > cost, just the goal.
-    const std::vector<Cell>& level(int t) const;
+    std::span<const Cell> level(int t) const {
+        if (t > cost_ || empty()) return {goal_level_.data(), 1};
+        const auto first = static_cast<std::size_t>(level_start_[static_cast<std::size_t>(t)]);
+        const auto last = static_cast<std::size_t>(level_start_[static_cast<std::size_t>(t) + 1]);
+        return {cells_.data() + first, last - first};
+    }
     bool contains(Cell v, int t) const;
     // True when every path of the MDD is at v at time t (for t >= cost: v is the goal).
     bool singleton_at(Cell v, int t) const;
@@ -43,8 +48,9 @@ class Mdd {
     // goal's self-loop {0}.
     std::span<const int> child_indices(int t, int i) const {
         if (t >= cost_) return {goal_loop_.data(), 1};
-        const std::vector<int>& begin = child_begin_[t];
-        return {child_[t].data() + begin[i], static_cast<std::size_t>(begin[i + 1] - begin[i])};
+        const auto g = static_cast<std::size_t>(level_start_[static_cast<std::size_t>(t)] + i);
+        return {child_.data() + child_begin_[g],
+                static_cast<std::size_t>(child_begin_[g + 1] - child_begin_[g])};
     }
     // True when every walk of the MDD from the start (time 0) to the goal at `cost`
     // visits a node (v, t), t <= cost, with blocked(v, t) (walks over-approximate paths,
@@ -63,11 +69,15 @@ class Mdd {
     int index_of(Cell v, int t) const;
     int cost_ = 0;
     Cell goal_ = kNoCell;
-    std::vector<std::vector<Cell>> levels_;
-    // The successors of levels_[t][i] are child_[t][child_begin_[t][i] .. child_begin_[t][i+1]),
-    // indices in levels_[t + 1], sorted.
-    std::vector<std::vector<int>> child_begin_;
-    std::vector<std::vector<int>> child_;
+    // Flat: the cells of level t are cells_[level_start_[t] .. level_start_[t + 1]),
+    // sorted; node g (an index into cells_, below level `cost`) has the successors
+    // child_[child_begin_[g] .. child_begin_[g + 1]), indices in the next level, sorted.
+    // (Three vectors per level cost about 170 bytes of headers and allocator blocks per
+    // level, half of an MDD on a long path.)
+    std::vector<Cell> cells_;
+    std::vector<int> level_start_;
+    std::vector<int> child_begin_;
+    std::vector<int> child_;
     std::vector<Cell> goal_level_;
     std::vector<int> goal_loop_{0};
 };
@@ -78,15 +88,16 @@ template <class Blocked>
 bool Mdd::every_path_hits(Blocked blocked) const {
     if (empty()) return true;
     // Forward over the layers: which nodes are reachable without a blocked node.
-    std::vector<char> reach(levels_[0].size(), 0);
-    reach[0] = !blocked(levels_[0][0], 0);
+    std::vector<char> reach(level(0).size(), 0);
+    reach[0] = !blocked(level(0)[0], 0);
     for (int t = 0; t < cost_; ++t) {
-        std::vector<char> next(levels_[t + 1].size(), 0);
+        const std::span<const Cell> here = level(t), there = level(t + 1);
+        std::vector<char> next(there.size(), 0);
         bool any = false;
-        for (std::size_t i = 0; i < levels_[t].size(); ++i) {
+        for (std::size_t i = 0; i < here.size(); ++i) {
             if (!reach[i]) continue;
             for (int j : child_indices(t, static_cast<int>(i))) {
-                if (!next[j] && !blocked(levels_[t + 1][j], t + 1)) next[j] = 1, any = true;
+                if (!next[j] && !blocked(there[j], t + 1)) next[j] = 1, any = true;
             }
         }
         if (!any) return true;

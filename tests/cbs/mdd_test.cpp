@@ -70,7 +70,7 @@ TEST_CASE("mdd: the nodes and moves are exactly those of the paths of that cost"
         for (int t = 0; t <= cost; ++t) {
             std::set<Cell> expected;
             for (const Path& p : paths) expected.insert(p[t]);
-            const std::vector<Cell>& level = mdd.level(t);
+            const std::span<const Cell> level = mdd.level(t);
             RC_ASSERT(std::set<Cell>(level.begin(), level.end()) == expected);
             RC_ASSERT(mdd.singleton_at(*expected.begin(), t) == (expected.size() == 1));
             if (t == 0) continue;
