@@ -3,6 +3,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <set>
 
 #include "core/distance_table.hpp"
@@ -125,7 +126,7 @@ TEST_CASE(
         if (!before.unchanged_by(c)) return;  // no claim made
         RC_ASSERT(!after.empty());
         for (int l = 0; l <= cost + 1; ++l) {
-            RC_ASSERT(before.level(l) == after.level(l));
+            RC_ASSERT(std::ranges::equal(before.level(l), after.level(l)));
             if (l == 0) continue;
             for (Cell a : before.level(l - 1))
                 for (Cell b : before.level(l))
