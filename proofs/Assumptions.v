@@ -2,7 +2,7 @@
    proofs_closed checks that each one is closed under the global context. *)
 
 From HOCBS Require Import Model Splits Theorem1 Counterexamples.
-From HOCBS Require Import Extended Target Chain Corridor Rectangle.
+From HOCBS Require Import Extended Target Chain Corridor Rectangle GeneralisedRectangle.
 
 (* General theorem (Model.v) *)
 Print Assumptions no_pair_violates_all_complete.
@@ -98,3 +98,12 @@ Print Assumptions on_schedule_w_of_distances.
 Print Assumptions rectangle_barrier_h_excludes.
 Print Assumptions rectangle_barrier_w_excludes.
 Print Assumptions rectangle_needs_wrong_side_condition.
+
+(* Generalised rectangle (GeneralisedRectangle.v) *)
+Print Assumptions gr_walk_back.
+Print Assumptions gr_split_complete.
+Print Assumptions gr_split_complete_sat.
+Print Assumptions gr_split_complete_cset.
+Print Assumptions gr_split_loses_no_solution.
+Print Assumptions gr_distance_lower_bound.
+Print Assumptions gr_split_loses_no_solution_of_distances.

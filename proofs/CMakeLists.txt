@@ -15,6 +15,7 @@ set(HOCBS_PROOF_FILES
     Chain.v
     Corridor.v
     Rectangle.v
+    GeneralisedRectangle.v
     Assumptions.v)
 
 set(_check "${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_proofs.cmake")

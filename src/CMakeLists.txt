@@ -7,7 +7,8 @@ find_package(CLI11 REQUIRED)
 #   hocbs_core       core/, io/           grid, instance, plans, conflicts, results, readers/writers
 #   hocbs_low_level  low_level/           constraints, space-time A*, MDDs
 #   hocbs_ct         ct/                  CT node, search context, splits, limits, proof log
-#   hocbs_reasoning  reasoning/           head-on, rectangle, corridor, target (on ct/ only)
+#   hocbs_reasoning  reasoning/           head-on, rectangle, generalised rectangle, corridor,
+#                                         target (on ct/ only)
 #   hocbs_heuristics heuristics/          CG/DG/WDG (on ct/ only; WDG's pair search is handed in)
 #   hocbs_search     cbs/                 the high level, the split-rule registry, classification
 # hocbs_search is the solver library, hocbs::hocbs: no process, plotting or SVG code.
@@ -44,7 +45,7 @@ hocbs_layer(hocbs_ct
           ct/proof_log.cpp
   LINKS hocbs_low_level)
 hocbs_layer(hocbs_reasoning
-  SOURCES reasoning/head_on.cpp reasoning/rectangle.cpp reasoning/corridor.cpp reasoning/target.cpp
+  SOURCES reasoning/head_on.cpp reasoning/rectangle.cpp reasoning/generalised_rectangle.cpp reasoning/corridor.cpp reasoning/target.cpp
   LINKS hocbs_ct)
 hocbs_layer(hocbs_heuristics
   SOURCES heuristics/vertex_cover.cpp heuristics/heuristic.cpp

@@ -142,7 +142,8 @@ hocbs_add_test_suite(cbs_tests cbs/low_level_test.cpp cbs/mdd_test.cpp cbs/cbs_t
 target_include_directories(cbs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 hocbs_add_test_suite(property_tests properties/split_lemmas_test.cpp properties/optimality_test.cpp
   properties/theorem1_test.cpp properties/validator_rejects_test.cpp
-  properties/reasoning_splits_test.cpp properties/regression_test.cpp properties/certificate_test.cpp)
+  properties/reasoning_splits_test.cpp properties/regression_test.cpp properties/certificate_test.cpp
+  properties/gr_crossing_test.cpp)
 target_include_directories(property_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 hocbs_add_test_suite(gen_tests gen/generators_test.cpp)
 hocbs_add_test_suite(bench_tests bench/suite_test.cpp bench/results_test.cpp bench/side_by_side_test.cpp)

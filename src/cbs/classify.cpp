@@ -3,6 +3,7 @@
 
 #include "ct/classification.hpp"
 #include "reasoning/corridor.hpp"
+#include "reasoning/generalised_rectangle.hpp"
 #include "reasoning/head_on.hpp"
 #include "reasoning/rectangle.hpp"
 #include "reasoning/target.hpp"
@@ -22,7 +23,13 @@ void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c) {
     const bool target = ctx.config().target && classify_target(ctx, node, c);
     const bool corridor = !target && ctx.config().corridor && classify_corridor(ctx, node, c);
     if (!target && !corridor && ctx.config().head_on) classify_head_on(ctx, node, c);
-    if (!target && !corridor && ctx.config().rectangle) classify_rectangle(ctx, node, c);
+    if (!target && !corridor) {
+        // (The configuration of a variant name has GR only with +r; the split audit also
+        // runs GR alone.)
+        const bool rect = ctx.config().rectangle && classify_rectangle(ctx, node, c);
+        if (ctx.config().generalised_rectangle && !(rect && c.cls == ConflictClass::kCardinal))
+            classify_generalised_rectangle(ctx, node, c);  // (non-cardinal conflicts only)
+    }
     ++ctx.stats().classified[static_cast<int>(c.cls)];
 }
 

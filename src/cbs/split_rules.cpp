@@ -35,6 +35,7 @@ const std::vector<const SplitRule*>& all_split_rules() {
         &target_corridor_rule(),
         &rectangle_rule(),
         &rectangle_guarded_rule(),
+        &generalised_rectangle_rule(),
         &head_on_vertex_as_printed_rule(),
         &head_on_vertex_without_additional_rule(),
         &semi_head_on_vertex_without_additional_rule(),
@@ -49,6 +50,8 @@ Split make_split(SearchContext& ctx, CTNode& node, const Conflict& conflict) {
             return split_target(ctx, conflict);
         case ConflictKind::kRectangle:
             return split_rectangle(ctx, node, conflict);
+        case ConflictKind::kGeneralisedRectangle:
+            return split_generalised_rectangle(ctx, node, conflict);
         case ConflictKind::kCorridor:
             return split_corridor(ctx, node, conflict);
         default:

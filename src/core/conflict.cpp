@@ -33,6 +33,8 @@ const char* to_string(ConflictKind k) {
             return "corridor";
         case ConflictKind::kTarget:
             return "target";
+        case ConflictKind::kGeneralisedRectangle:
+            return "generalised_rectangle";
     }
     return "?";
 }

@@ -28,8 +28,14 @@ const char* to_string(ConflictClass c);
 // What a conflict is beyond its class: a plain vertex/edge conflict, or one the
 // symmetry-reasoning modules recognised (Li et al., AIJ 2021), which split it with
 // their own constraints. Among conflicts of equal class the reasoning kinds go first.
-enum class ConflictKind : std::uint8_t { kStandard, kRectangle, kCorridor, kTarget };
-inline constexpr int kNumConflictKinds = 4;
+enum class ConflictKind : std::uint8_t {
+    kStandard,
+    kRectangle,
+    kCorridor,
+    kTarget,
+    kGeneralisedRectangle
+};
+inline constexpr int kNumConflictKinds = 5;
 const char* to_string(ConflictKind k);
 
 // <a1, a2, v, t>: both at v at t.  <a1, a2, u, v, t>: a1 moves u -> v and a2 moves

@@ -34,6 +34,7 @@ std::string SolverConfig::name() const {
     if (rectangle && rectangle_late_entrances && unsafe != UnsafeSplit::kRectangleUnguarded)
         out += "!rect-late";
     if (rectangle && rectangle_cardinal_only) out += "!rect-cardinal";
+    if (rectangle && generalised_rectangle) out += "!gr";
     if (!count_conflict_pairs) out += "!count-conflicts";
     if (corridor && !pseudo_corridor) out += "!no-pseudo";
     if (!feasibility_test) out += "!no-feasibility";
@@ -132,6 +133,9 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
         } else if (tag == "rect-cardinal") {
             if (!config.rectangle) return needs("+r");
             config.rectangle_cardinal_only = true;
+        } else if (tag == "gr") {
+            if (!config.rectangle) return needs("+r");
+            config.generalised_rectangle = true;
         } else if (tag == "count-conflicts") {
             config.count_conflict_pairs = false;
         } else if (tag == "headon-first") {
@@ -169,7 +173,7 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
         } else {
             return reject(
                 "unknown tag '!" + std::string(tag) +
-                "' (tags: !no-bp, !bp, !one-order, !earliest, !rect-late, !rect-cardinal, "
+                "' (tags: !no-bp, !bp, !one-order, !earliest, !rect-late, !rect-cardinal, !gr, "
                 "!count-conflicts, !headon-first, "
                 "!no-pseudo, !no-feasibility, !pair-nodes=N, !full-id, !unsafe:...)");
         }
@@ -185,8 +189,11 @@ const std::vector<std::string>& variant_names() {
     return names;
 }
 
-// The best measured on the movingai-100 suite (docs/RESULTS.md: 88 of 100 with
-// WDG+rct at 4b8ce86, WDG 79, WDG+r 78; 93 at 7c1dd58, side by side with CBSH2-RTC's 87).
-std::string default_variant() { return "WDG+hrct"; }
+// The best measured (docs/RESULTS.md): on movingai-100, 88 of 100 with WDG+rct at
+// 4b8ce86 (WDG 79, WDG+r 78), 93 with WDG+hrct at 7c1dd58 (CBSH2-RTC 87 side by side);
+// generalised rectangles ("!gr") leave movingai-100 as it is (93 and 93, CT nodes
+// 1.004x) and take a 65-instance sample of the wide suite from 52 to 54 solved at
+// 20 s, CT nodes 0.73x.
+std::string default_variant() { return "WDG+hrct!gr"; }
 
 }  // namespace hocbs

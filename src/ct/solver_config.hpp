@@ -54,6 +54,10 @@ struct SolverConfig {
     // Only cardinal rectangles (both exits beyond the box, tag "!rect-cardinal"); by
     // default semi- and non-cardinal rectangles are used too, as in CBSH.
     bool rectangle_cardinal_only = false;
+    // Generalised rectangles (reasoning/generalised_rectangle.hpp): areas of any shape
+    // where both agents' start distances agree, with the crossing condition checked by
+    // search; tried when rectangle reasoning finds no cardinal box. Tag "!gr" (with +r).
+    bool generalised_rectangle = false;
     // Ties between CT nodes of equal f, and bypasses, count the pairs of agents in
     // conflict (as CBSH2-RTC); tag "!count-conflicts": the conflicts themselves.
     bool count_conflict_pairs = true;
@@ -96,7 +100,8 @@ struct SolverConfig {
 
 // Parses a variant name (docs/solver.md): a base (CBS, ICBS, CG, DG, WDG), optionally
 // "+" and suffix letters (h, r, c, t, in any order), then tags: "!no-bp", "!bp",
-// "!one-order", "!earliest", "!rect-late", "!rect-cardinal", "!count-conflicts", "!headon-first",
+// "!one-order", "!earliest", "!rect-late", "!rect-cardinal", "!gr", "!count-conflicts",
+// "!headon-first",
 // "!no-pseudo", "!no-feasibility", "!pair-nodes=N", "!full-id" and the unsafe
 // reproductions "!unsafe:lemma4-as-printed", "!unsafe:no-additional-nodes",
 // "!unsafe:rectangle-unguarded", "!unsafe:dropped-constraint". nullopt if it is not a

@@ -22,9 +22,9 @@ namespace {
 
 std::vector<std::string> certified_variants() {
     std::vector<std::string> names = variant_names();
-    for (const char* extra :
-         {"ICBS+h!full-id", "WDG+hrct!no-bp", "CBS!bp", "WDG+hrct!pair-nodes=1",
-          "WDG+hrct!no-pseudo", "WDG+hrct!headon-first", "WDG+hrct!no-feasibility"})
+    for (const char* extra : {"ICBS+h!full-id", "WDG+hrct!no-bp", "CBS!bp", "WDG+hrct!pair-nodes=1",
+                              "WDG+hrct!no-pseudo", "WDG+hrct!headon-first",
+                              "WDG+hrct!no-feasibility", "WDG+hrct!gr", "ICBS+r!gr"})
         names.push_back(extra);
     return names;
 }

@@ -1,18 +1,19 @@
 // Property 4 for every split the solver actually makes (plain CBS, the head-on splits,
-// target, corridor and rectangle reasoning): on tiny instances, every split observed
-// during a search is checked by enumeration up to a horizon: every pair of
-// conflict-free paths of the two agents (each from its start to its goal, staying
-// there) that obey the node's constraints satisfies at least one child's constraints,
-// and every child excludes the node's current pair of paths. The split rules of the reasoning
-// modules are not constraint patterns (barriers, ranges, lengths), so this checks them where
-// split_lemmas_test.cpp cannot; the unsafe head-on reproductions show the check has
-// teeth (the unguarded rectangle split has not been caught yet: "[.explore]").
+// target, corridor, rectangle and generalised rectangle reasoning): on tiny instances, every split
+// observed during a search is checked by enumeration up to a horizon: every pair of conflict-free
+// paths of the two agents (each from its start to its goal, staying there) that obey the node's
+// constraints satisfies at least one child's constraints, and every child excludes the node's
+// current pair of paths. The split rules of the reasoning modules are not constraint patterns
+// (barriers, ranges, lengths), so this checks them where split_lemmas_test.cpp cannot; the unsafe
+// head-on reproductions show the check has teeth (the unguarded rectangle split has not been caught
+// yet: "[.explore]").
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <map>
+#include <tuple>
 
 #include "cbs/search.hpp"
 #include "core/distance_table.hpp"
@@ -86,8 +87,8 @@ struct SplitAudit {
     Stats stats;          // of the audited solve
 };
 
-// Solves `inst` with `variant` for at most `node_limit` nodes, checking each split.
-SplitAudit audit_splits(const Instance& inst, const std::string& variant, int node_limit,
+// Solves `inst` with `config` for at most `node_limit` nodes, checking each split.
+SplitAudit audit_splits(const Instance& inst, const SolverConfig& config, int node_limit,
                         int max_checks) {
     SplitAudit audit;
     Limits limits;
@@ -162,8 +163,13 @@ SplitAudit audit_splits(const Instance& inst, const std::string& variant, int no
             }
         }
     };
-    audit.stats = solve(inst, *config_from_name(variant), limits).stats;
+    audit.stats = solve(inst, config, limits).stats;
     return audit;
+}
+
+SplitAudit audit_splits(const Instance& inst, const std::string& variant, int node_limit,
+                        int max_checks) {
+    return audit_splits(inst, *config_from_name(variant), node_limit, max_checks);
 }
 
 // Open rooms (4x4 to 5x5, a few walls) with two agents: where rectangles occur.
@@ -298,6 +304,43 @@ TEST_CASE("properties: every split made by the reasoning variants loses no solut
             for (const auto& [rule, n] : audit.rules) RC_CLASSIFY(n > 0, rule);
             RC_ASSERT(audit.failure == "");
         });
+    }
+}
+
+TEST_CASE("properties: generalised rectangle splits lose no solution (enumerated)") {
+    // GR alone (no box rectangles, which would take the conflicts first: a configuration
+    // that no variant name gives), and with everything else (the !gr variants, where
+    // GR splits are rarer: about 2-6 % of these instances against 8-13 % alone).
+    // Three instances per case alone: 300 in a ctest run, which all miss a GR split with
+    // odds below 1e-12 (the CHECK below).
+    SolverConfig alone = *config_from_name("ICBS");
+    alone.generalised_rectangle = true;
+    const std::vector<std::tuple<std::string, SolverConfig, int>> configs = {
+        {"ICBS with GR alone", alone, 3},
+        {"ICBS+r!gr", *config_from_name("ICBS+r!gr"), 1},
+        {"WDG+hrct!gr", *config_from_name("WDG+hrct!gr"), 1}};
+    for (const auto& [name, config, reps] : configs) {
+        INFO(name);
+        // (rc::prop is a Catch section: on the runs of this test case that enter another
+        // section, this property is skipped and its count stays at 0.)
+        int gr_splits = 0;
+        bool ran = false;
+        rc::prop("generalised rectangles of " + name, [&config, &gr_splits, &ran, reps] {
+            ran = true;
+            int n = 0;
+            for (int rep = 0; rep < reps; ++rep) {
+                const test::TinyInstance t =
+                    *rc::gen::oneOf(open_room(), pocket_room(), test::tiny_instance(3));
+                const SplitAudit audit = audit_splits(t.instance, config, 60, 8);
+                const auto it = audit.rules.find("generalised_rectangle");
+                n += it == audit.rules.end() ? 0 : it->second;
+                RC_ASSERT(audit.failure == "");
+            }
+            gr_splits += n;
+            RC_CLASSIFY(n > 0, "generalised rectangle split audited");
+        });
+        INFO("generalised rectangle splits audited: " << gr_splits);
+        if (ran && reps == 3) CHECK(gr_splits > 0);
     }
 }
 

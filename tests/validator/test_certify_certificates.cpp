@@ -52,6 +52,7 @@ const FileCase kFiles[] = {
     {"target.jsonl", kTarget, "verified: optimal SOC 4", 4},
     {"target-corridor.jsonl", kTcorr, "verified: optimal SOC 14", 14},
     {"rectangle.jsonl", kGrid4, "verified: optimal SOC 9", 9},
+    {"generalised-rectangle.jsonl", kGrid4, "verified: optimal SOC 9", 9},
     {"wdg-pair-tree.jsonl", kGrid3, "verified: optimal SOC 8", 8},
     {"wdg-dependent.jsonl", kGrid3, "verified: SOC >= 7", 7},
     {"wdg-deep.jsonl", kGrid3, "verified: optimal SOC 8", 8},
@@ -457,6 +458,51 @@ TEST_CASE("certify: mutants of the rectangle split", "[certify][cert]") {
                   "only the on-schedule \"rectangle\" is proved");
     rejected_with(Cert(base).replace_in("\"node\": 0,", "\"c\": -1", "\"c\": -1, \"late\": true"),
                   "the binding has an unknown key \"late\"");
+}
+
+TEST_CASE("certify: mutants of the generalised rectangle split", "[certify][cert]") {
+    // The area [1,2] x [1,2] of grid4, tau = x + y - 1 for both agents; agent 0 enters
+    // from the left (x = 0), agent 1 from above (y = 0).
+    const Cert base = load("generalised-rectangle.jsonl", kGrid4);
+    REQUIRE(verdict(base) == "verified: optimal SOC 9");
+    // Agent 0's barrier also at (1,2), an entry of its own (from (0,2)): agent 0 can be
+    // there in step while agent 1 goes (2,1), (2,2) to its barrier, no cell shared.
+    rejected_with(Cert(base).replace_in("\"node\": 1,", "[\"vertex\", 0, [2, 2], 3]",
+                                        "[\"vertex\", 0, [2, 2], 3], [\"vertex\", 0, [1, 2], 2]"),
+                  "the crossing condition fails: agent 0 can go in step");
+    // Barriers at entries of their own agents, (1,2) for agent 0 and (2,1) for agent 1:
+    // two one-cell paths that share nothing.
+    rejected_with(
+        Cert(base)
+            .replace_in("\"node\": 1,", "[\"vertex\", 0, [2, 1], 2], [\"vertex\", 0, [2, 2], 3]",
+                        "[\"vertex\", 0, [1, 2], 2]")
+            .replace_in("\"node\": 2,", "[\"vertex\", 1, [1, 2], 2], [\"vertex\", 1, [2, 2], 3]",
+                        "[\"vertex\", 1, [2, 1], 2]"),
+        "the crossing condition fails");
+    // A time that is not the cell's tau.
+    rejected_with(Cert(base).replace_in("\"node\": 1,", "[2, 1], 2]", "[2, 1], 3]"),
+                  "the first child (node 1) adds [\"vertex\", 0, [2, 1], 3], which is not "
+                  "vertex(0, b, tau(b)) for a cell b of the area");
+    // A constraint on the wrong agent, and a cell outside the area.
+    rejected_with(Cert(base).replace_in("\"node\": 1,", "[\"vertex\", 0, [2, 1], 2]",
+                                        "[\"vertex\", 1, [2, 1], 2]"),
+                  "which is not vertex(0, b, tau(b))");
+    rejected_with(Cert(base).replace_in("\"node\": 2,", "[1, 2], 2]", "[0, 2], 1]"),
+                  "which is not vertex(1, b, tau(b))");
+    // (0,2): agent 0 is 1 step from it, agent 1 is 3.
+    rejected_with(Cert(base).replace_in("\"node\": 0,", "[2, 2]]}", "[2, 2], [0, 2]]}"),
+                  "area cell [0, 2]: the start distances of agents 0 and 1 differ (1 and 3)");
+    rejected_with(Cert(base).replace_in("\"node\": 0,", "[2, 2]]}", "[2, 2], [1, 1]]}"),
+                  "area cell [1, 1] is listed twice");
+    rejected_with(Cert(base).replace_in(
+                      "\"node\": 0,", "\"area\": [[1, 1], [2, 1], [1, 2], [2, 2]]", "\"area\": []"),
+                  "\"area\" has no cells");
+    rejected_with(Cert(base).replace_in("\"node\": 0,", "\"a2\": 1", "\"a2\": 1, \"tau\": 0"),
+                  "the binding has an unknown key \"tau\"");
+    // Barrier cells must be cells of the area.
+    rejected_with(Cert(base).replace_in("\"node\": 0,", "[[1, 1], [2, 1], [1, 2], [2, 2]]",
+                                        "[[1, 1], [2, 1], [2, 2]]"),
+                  "which is not vertex(1, b, tau(b))");
 }
 
 TEST_CASE("certify: mutants of the WDG heuristic with a pair tree", "[certify][cert]") {

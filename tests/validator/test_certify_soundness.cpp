@@ -113,6 +113,22 @@ std::string chain_text(const std::vector<Cell>& ch) {
     return s + "]";
 }
 
+// BFS distances on the map from `from` (-1 where unreachable), by y * width + x.
+std::vector<int> start_distances(const World& w, Cell from) {
+    const Grid& g = w.inst.grid;
+    std::vector<int> d(static_cast<std::size_t>(g.width() * g.height()), -1);
+    auto at = [&](Cell c) -> int& { return d[static_cast<std::size_t>(c.y * g.width() + c.x)]; };
+    std::vector<Cell> queue{from};
+    at(from) = 0;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+        const Cell c = queue[q];
+        for (Cell n :
+             {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}})
+            if (g.passable(n) && at(n) < 0) at(n) = at(c) + 1, queue.push_back(n);
+    }
+    return d;
+}
+
 // Tries to split frontier node n with a random rule; on success the tree has the
 // split and its children (pushed to the limits the checker accepts).
 bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, int n,
@@ -132,7 +148,7 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
         return "[\"edge\", " + a + ", " + cell(x) + ", " + cell(y) + ", " + tt + "]";
     };
     const Cell v = any(), u = any(), vp = any(), vq = any();
-    const int rule = static_cast<int>(rng() % 11);
+    const int rule = static_cast<int>(rng() % 12);
     rule_used = rule;
     std::string split;
     std::vector<std::vector<std::string>> sets;
@@ -209,6 +225,37 @@ bool try_split(std::mt19937& rng, const World& w, std::vector<TreeNode>& nodes, 
                     ", \"j\": " + std::to_string(j) + "}";
             sets = {{"[\"range\", " + std::to_string(ap) + ", " + cell(ch.back()) + ", 0, @]"},
                     {"[\"length_min\", " + std::to_string(ah) + ", #]"}};
+            break;
+        }
+        case 11: {
+            // A generalised rectangle: an area of cells on which the two agents' start
+            // distances agree, and random barriers (vertex constraints at tau); the
+            // checker accepts those that satisfy the crossing condition.
+            const std::vector<int> d1 =
+                start_distances(w, w.inst.starts[static_cast<std::size_t>(ai)]);
+            const std::vector<int> d2 =
+                start_distances(w, w.inst.starts[static_cast<std::size_t>(aj)]);
+            auto at = [&](const std::vector<int>& d, Cell c) {
+                return d[static_cast<std::size_t>(c.y * w.inst.grid.width() + c.x)];
+            };
+            std::vector<Cell> pool;
+            for (Cell c : w.free)
+                if (at(d1, c) >= 0 && at(d1, c) == at(d2, c)) pool.push_back(c);
+            if (pool.empty()) return false;
+            std::shuffle(pool.begin(), pool.end(), rng);
+            pool.resize(1 + rng() % pool.size());
+            split = "{\"rule\": \"generalised_rectangle\", \"binding\": {\"a1\": " + A +
+                    ", \"a2\": " + B + ", \"area\": " + chain_text(pool) + "}";
+            sets.assign(2, {});
+            for (int side = 0; side < 2; ++side) {
+                for (Cell c : pool)
+                    if (rng() % 2 == 0)
+                        sets[static_cast<std::size_t>(side)].push_back(
+                            V(side == 0 ? A : B, c, std::to_string(at(d1, c))));
+                if (sets[static_cast<std::size_t>(side)].empty())
+                    sets[static_cast<std::size_t>(side)].push_back(
+                        V(side == 0 ? A : B, pool[0], std::to_string(at(d1, pool[0]))));
+            }
             break;
         }
         default: {
@@ -291,7 +338,7 @@ TEST_CASE("certify soundness: random trees of accepted splits never prove more t
           "[certify][soundness][slow]") {
     std::mt19937 rng(31337);
     int checked = 0, feasible = 0;
-    std::vector<int> used(11, 0);
+    std::vector<int> used(12, 0);
     for (int iter = 0; iter < 1500; ++iter) {
         const World w = random_world(rng);
         OracleOptions oo;

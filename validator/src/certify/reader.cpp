@@ -40,6 +40,8 @@ std::string to_string(Rule rule) {
             return "target_corridor";
         case Rule::rectangle:
             return "rectangle";
+        case Rule::generalised_rectangle:
+            return "generalised_rectangle";
     }
     return "?";
 }
@@ -67,7 +69,8 @@ constexpr Rule kRules[] = {Rule::cbs_vertex,
                            Rule::corridor,
                            Rule::pseudo_corridor,
                            Rule::target_corridor,
-                           Rule::rectangle};
+                           Rule::rectangle,
+                           Rule::generalised_rectangle};
 
 }  // namespace
 
@@ -543,6 +546,16 @@ class Reader {
                 chain();
                 out.j = integer(member(b, "j", w, "the binding"), w, "\"j\"", 0, kMaxValue);
                 break;
+            case Rule::generalised_rectangle: {
+                only_keys(b, {"a1", "a2", "area"}, w, "the binding");
+                two_agents("a1", "a2");
+                const json& a = list_of(member(b, "area", w, "the binding"), w, "\"area\"");
+                if (a.empty()) fail(w, "\"area\" has no cells");
+                if (a.size() > g.size()) fail(w, "\"area\" has more cells than the map");
+                for (std::size_t i = 0; i < a.size(); ++i)
+                    out.area.push_back(free_cell(a[i], w, "area cell " + std::to_string(i), g));
+                break;
+            }
             case Rule::rectangle: {
                 only_keys(b, {"h", "w", "sx", "sy", "c", "x0", "x1", "y0", "y1"}, w, "the binding");
                 two_agents("h", "w");

@@ -41,6 +41,7 @@ enum class Rule {
     pseudo_corridor,
     target_corridor,
     rectangle,
+    generalised_rectangle,
 };
 
 /// The rule's name in certificates ("cbs_vertex", ...).
@@ -58,6 +59,7 @@ struct Binding {
     std::vector<Cell> chain;
     std::int64_t j = 0;
     std::int64_t sx = 1, sy = 1, c = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;  ///< rectangle
+    std::vector<Cell> area;                                              ///< generalised_rectangle
 };
 
 struct Split {

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <set>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
 
 #include "text.hpp"
 
@@ -64,6 +67,9 @@ class Checker {
                 break;
             case Rule::rectangle:
                 rectangle();
+                break;
+            case Rule::generalised_rectangle:
+                generalised_rectangle();
                 break;
         }
     }
@@ -339,6 +345,152 @@ class Checker {
             check(x, y0 - 1);
             check(x, y1 + 1);
         }
+    }
+
+    // ---- generalised_rectangle ----------------------------------------------------
+
+    void generalised_rectangle() {
+        const Grid& g = inst_.grid;
+        const std::vector<Cell>& area = b_.area;
+        const std::size_t n = area.size();
+        const int a1 = b_.agent1, a2 = b_.agent2;
+        const std::vector<int>& d1 = q_.start_distances(a1);
+        const std::vector<int>& d2 = q_.start_distances(a2);
+        // The area: distinct cells on which both agents' start distances agree (tau).
+        std::unordered_map<std::size_t, std::size_t> at;  // map index -> area index
+        std::vector<std::int64_t> tau(n);
+        q_.charge(static_cast<std::uint64_t>(n));
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = g.index(area[k]);
+            if (!at.emplace(i, k).second)
+                fail("area cell " + cell_text(area[k]) + " is listed twice");
+            if (d1[i] == kUnreachable || d1[i] != d2[i])
+                fail("area cell " + cell_text(area[k]) + ": the start distances of agents " +
+                     std::to_string(a1) + " and " + std::to_string(a2) + " differ (" +
+                     dist_text(d1[i]) + " and " + dist_text(d2[i]) + ")");
+            tau[k] = d1[i];
+        }
+        auto area_index = [&](Cell c) -> std::optional<std::size_t> {
+            if (!g.passable(c)) return std::nullopt;
+            const auto it = at.find(g.index(c));
+            if (it == at.end()) return std::nullopt;
+            return it->second;
+        };
+        auto neighbours = [&](Cell c) {
+            std::vector<Cell> out;
+            for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                const Cell n2{c.x + dx, c.y + dy};
+                if (g.passable(n2)) out.push_back(n2);
+            }
+            return out;
+        };
+        // The children: vertex constraints at area cells at tau, on a1 and on a2.
+        auto barrier = [&](std::size_t i, int agent) {
+            std::vector<char> b(n, 0);
+            for (const Constraint& con : child(i).add) {
+                const auto k = con.kind == ConstraintKind::vertex && con.agent == agent
+                                   ? area_index(con.first)
+                                   : std::nullopt;
+                if (!k || con.t != tau[*k])
+                    fail(child_name(i) + " adds " + to_string(con) + ", which is not vertex(" +
+                         std::to_string(agent) + ", b, tau(b)) for a cell b of the area");
+                b[*k] = 1;
+            }
+            return b;
+        };
+        const std::vector<char> b1 = barrier(0, a1), b2 = barrier(1, a2);
+        // The entries: the start (tau 0), or a neighbour outside the area one step nearer.
+        auto entries = [&](int agent, const std::vector<int>& d) {
+            std::vector<char> e(n, 0);
+            const Cell s = inst_.starts[static_cast<std::size_t>(agent)];
+            for (std::size_t k = 0; k < n; ++k) {
+                if (area[k] == s) e[k] = 1;
+                for (Cell y : neighbours(area[k])) {
+                    const int dy = d[g.index(y)];
+                    if (!area_index(y) && dy != kUnreachable && dy + 1 == tau[k]) e[k] = 1;
+                }
+            }
+            return e;
+        };
+        const std::vector<char> e1 = entries(a1, d1), e2 = entries(a2, d2);
+        // In-step moves: to an area neighbour whose tau is one more.
+        std::vector<std::vector<std::size_t>> next(n);
+        for (std::size_t k = 0; k < n; ++k)
+            for (Cell y : neighbours(area[k]))
+                if (const auto j = area_index(y); j && tau[*j] == tau[k] + 1) next[k].push_back(*j);
+        // Cells an in-step path from an entry to a barrier cell can use, per agent.
+        auto usable = [&](const std::vector<char>& e, const std::vector<char>& b) {
+            std::vector<std::size_t> by_tau(n);
+            for (std::size_t k = 0; k < n; ++k) by_tau[k] = k;
+            std::sort(by_tau.begin(), by_tau.end(),
+                      [&](std::size_t x, std::size_t y) { return tau[x] < tau[y]; });
+            std::vector<char> fwd(e), bwd(b);
+            for (std::size_t k : by_tau)
+                if (fwd[k])
+                    for (std::size_t j : next[k]) fwd[j] = 1;
+            for (auto it = by_tau.rbegin(); it != by_tau.rend(); ++it)
+                for (std::size_t j : next[*it])
+                    if (bwd[j]) bwd[*it] = 1;
+            std::vector<char> u(n);
+            for (std::size_t k = 0; k < n; ++k) u[k] = fwd[k] && bwd[k];
+            return u;
+        };
+        const std::vector<char> u1 = usable(e1, b1), u2 = usable(e2, b2);
+        // The crossing condition: no in-step path of a1 from an entry to B1 and of a2
+        // from an entry to B2 without a shared cell. Search over time: each agent
+        // before its path, at a cell with that tau, or after it (past a barrier cell).
+        constexpr std::int64_t before = -1, after = -2;
+        const std::int64_t N = static_cast<std::int64_t>(n) + 2;
+        auto key = [&](std::int64_t x, std::int64_t y) { return (x + 2) * N + (y + 2); };
+        std::int64_t tmin = tau.empty() ? 0 : tau[0], tmax = tmin;
+        for (std::int64_t t : tau) tmin = std::min(tmin, t), tmax = std::max(tmax, t);
+        std::vector<std::vector<std::size_t>> level(static_cast<std::size_t>(tmax - tmin + 1));
+        for (std::size_t k = 0; k < n; ++k)
+            level[static_cast<std::size_t>(tau[k] - tmin)].push_back(k);
+        auto moves = [&](std::int64_t s, std::int64_t t, const std::vector<char>& e,
+                         const std::vector<char>& b, const std::vector<char>& u) {
+            std::vector<std::int64_t> out;
+            if (s == after) return std::vector<std::int64_t>{after};
+            if (s == before) {
+                out.push_back(before);
+                if (t + 1 >= tmin && t + 1 <= tmax)
+                    for (std::size_t k : level[static_cast<std::size_t>(t + 1 - tmin)])
+                        if (e[k] && u[k]) out.push_back(static_cast<std::int64_t>(k));
+                return out;
+            }
+            const auto k = static_cast<std::size_t>(s);
+            if (b[k]) out.push_back(after);
+            for (std::size_t j : next[k])
+                if (u[j]) out.push_back(static_cast<std::int64_t>(j));
+            return out;
+        };
+        std::unordered_set<std::int64_t> states{key(before, before)};
+        for (std::int64_t t = tmin - 1; t <= tmax && !states.empty(); ++t) {
+            std::unordered_set<std::int64_t> following;
+            for (std::int64_t s : states) {
+                const std::int64_t x = s / N - 2, y = s % N - 2;
+                const auto mx = moves(x, t, e1, b1, u1), my = moves(y, t, e2, b2, u2);
+                q_.charge(mx.size() * my.size());
+                for (std::int64_t x2 : mx)
+                    for (std::int64_t y2 : my) {
+                        if (x2 >= 0 && x2 == y2) continue;  // a shared cell: they meet
+                        if (x2 == after && y2 == after)
+                            fail("the crossing condition fails: agent " + std::to_string(a1) +
+                                 " can go in step from an entry to a cell of its barrier and "
+                                 "agent " +
+                                 std::to_string(a2) +
+                                 " from an entry to a cell of its barrier without sharing a "
+                                 "cell (found by time " +
+                                 std::to_string(t) + ")");
+                        following.insert(key(x2, y2));
+                    }
+            }
+            states.swap(following);
+        }
+    }
+
+    static std::string dist_text(int d) {
+        return d == kUnreachable ? "unreachable" : std::to_string(d);
     }
 
     const NodeRecord& node_;
