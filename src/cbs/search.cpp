@@ -281,10 +281,26 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
             return kNumConflictClasses;
         return static_cast<int>(c.cls);
     };
+    // Among equals: target, corridor, rectangle, generalised rectangle, standard.
+    auto kind_rank = [](ConflictKind k) {
+        switch (k) {
+            case ConflictKind::kTarget:
+                return 4;
+            case ConflictKind::kCorridor:
+                return 3;
+            case ConflictKind::kRectangle:
+                return 2;
+            case ConflictKind::kGeneralisedRectangle:
+                return 1;
+            case ConflictKind::kStandard:
+                break;
+        }
+        return 0;
+    };
     // `kx` and `ky` are the tie keys of x and y, each computed once per conflict.
     auto before = [&](const Conflict& x, std::uint64_t kx, const Conflict& y, std::uint64_t ky) {
         if (prioritize && rank(x) != rank(y)) return rank(x) > rank(y);
-        if (x.kind != y.kind) return x.kind > y.kind;  // target, corridor, rectangle, standard
+        if (x.kind != y.kind) return kind_rank(x.kind) > kind_rank(y.kind);
         if (earliest && x.t != y.t) return x.t < y.t;
         if (kx != ky) return kx < ky;
         if (x.a1 != y.a1) return x.a1 < y.a1;
