@@ -311,12 +311,15 @@ TEST_CASE("properties: generalised rectangle splits lose no solution (enumerated
     // GR alone (no box rectangles, which would take the conflicts first: a configuration
     // that no variant name gives), and with everything else (the !gr variants, where
     // GR splits are rarer: about 2-6 % of these instances against 8-13 % alone).
-    // Three instances per case alone: 300 in a ctest run, which all miss a GR split with
-    // odds below 1e-12 (the CHECK below).
+    // Twenty instances per case alone: 2,000 in a ctest run (3 s in the Debug/ASan
+    // build), which all miss a GR split with odds far below 1e-12 (the CHECK below), and
+    // enough for teeth: with the barriers set to the raw MDD exits (the crossing
+    // condition skipped, a hand mutation) this property failed after 51-56 cases in each
+    // of 5 runs; with 3 instances per case it passed 100 cases.
     SolverConfig alone = *config_from_name("ICBS");
     alone.generalised_rectangle = true;
     const std::vector<std::tuple<std::string, SolverConfig, int>> configs = {
-        {"ICBS with GR alone", alone, 3},
+        {"ICBS with GR alone", alone, 20},
         {"ICBS+r!gr", *config_from_name("ICBS+r!gr"), 1},
         {"WDG+hrct!gr", *config_from_name("WDG+hrct!gr"), 1}};
     for (const auto& [name, config, reps] : configs) {
@@ -340,7 +343,7 @@ TEST_CASE("properties: generalised rectangle splits lose no solution (enumerated
             RC_CLASSIFY(n > 0, "generalised rectangle split audited");
         });
         INFO("generalised rectangle splits audited: " << gr_splits);
-        if (ran && reps == 3) CHECK(gr_splits > 0);
+        if (ran && reps > 1) CHECK(gr_splits > 0);
     }
 }
 
