@@ -26,9 +26,9 @@ void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c) {
     if (!target && !corridor) {
         // (The configuration of a variant name has GR only with +r; the split audit also
         // runs GR alone.)
-        const bool rect = ctx.config().rectangle && classify_rectangle(ctx, node, c);
-        if (ctx.config().generalised_rectangle && !(rect && c.cls == ConflictClass::kCardinal))
-            classify_generalised_rectangle(ctx, node, c);  // (non-cardinal conflicts only)
+        if (ctx.config().rectangle) classify_rectangle(ctx, node, c);
+        // (Only on a conflict still non-cardinal: classify_generalised_rectangle checks.)
+        if (ctx.config().generalised_rectangle) classify_generalised_rectangle(ctx, node, c);
     }
     ++ctx.stats().classified[static_cast<int>(c.cls)];
 }

@@ -56,7 +56,8 @@ struct SolverConfig {
     bool rectangle_cardinal_only = false;
     // Generalised rectangles (reasoning/generalised_rectangle.hpp): areas of any shape
     // where both agents' start distances agree, with the crossing condition checked by
-    // search; tried when rectangle reasoning finds no cardinal box. Tag "!gr" (with +r).
+    // search; tried on vertex conflicts still non-cardinal after rectangle reasoning.
+    // Tag "!gr" (with +r).
     bool generalised_rectangle = false;
     // Ties between CT nodes of equal f, and bypasses, count the pairs of agents in
     // conflict (as CBSH2-RTC); tag "!count-conflicts": the conflicts themselves.
