@@ -10,7 +10,7 @@
 
 namespace hocbs {
 
-void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c) {
+void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c, bool defer_gr) {
     ctx.budget().check();
     {
         PhaseTimer timer(ctx.stats().time_conflicts_s);
@@ -28,27 +28,45 @@ void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c) {
         // runs GR alone.)
         if (ctx.config().rectangle) classify_rectangle(ctx, node, c);
         // (Only on a conflict still non-cardinal: classify_generalised_rectangle checks.)
-        if (ctx.config().generalised_rectangle) classify_generalised_rectangle(ctx, node, c);
+        if (ctx.config().generalised_rectangle) {
+            if (defer_gr && generalised_rectangle_applies(c)) {
+                c.gr_pending = true;
+            } else {
+                classify_generalised_rectangle(ctx, node, c);
+            }
+        }
     }
     ++ctx.stats().classified[static_cast<int>(c.cls)];
 }
 
-void classify_conflicts(SearchContext& ctx, CTNode& node) {
+void resolve_generalised_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
+    if (!c.gr_pending) return;
+    c.gr_pending = false;
+    classify_generalised_rectangle(ctx, node, c);
+}
+
+void classify_conflicts(SearchContext& ctx, CTNode& node, bool defer_gr) {
     if (node.classified) return;
     if (ctx.config().prioritize_conflicts) {
         for (Conflict& c : node.conflicts) {
             if (c.cls == ConflictClass::kUnknown) {
-                classify_conflict(ctx, node, c);
+                classify_conflict(ctx, node, c, defer_gr);
             } else if (ctx.limits().check_kept_classes) {
-                // Kept from the parent: it must be what classifying it afresh gives.
+                // Kept from the parent: it must be what classifying it afresh gives
+                // (with the deferred reasoning run on both if on either).
                 Conflict fresh = c;
                 forget_class(fresh);
                 const Stats saved = ctx.stats();
-                classify_conflict(ctx, node, fresh);
+                classify_conflict(ctx, node, fresh, defer_gr);
+                Conflict kept = c;
+                if (fresh.gr_pending != kept.gr_pending) {
+                    resolve_generalised_rectangle(ctx, node, fresh);
+                    resolve_generalised_rectangle(ctx, node, kept);
+                }
                 ctx.stats() = saved;
-                if (!(fresh == c) || fresh.cls != c.cls || fresh.kind != c.kind ||
-                    fresh.head_on_for_a1 != c.head_on_for_a1 ||
-                    fresh.head_on_for_a2 != c.head_on_for_a2)
+                if (!(fresh == kept) || fresh.cls != kept.cls || fresh.kind != kept.kind ||
+                    fresh.head_on_for_a1 != kept.head_on_for_a1 ||
+                    fresh.head_on_for_a2 != kept.head_on_for_a2)
                     ++ctx.stats().kept_class_mismatches;
             }
         }

@@ -12,9 +12,21 @@ namespace hocbs {
 // Classifies every conflict of the node not yet classified (those kept from the parent
 // keep their class; with Limits::check_kept_classes they are classified afresh and
 // compared). Without conflict prioritisation every class stays unknown. Idempotent.
-void classify_conflicts(SearchContext& ctx, CTNode& node);
+//
+// With `defer_gr`, generalised-rectangle reasoning (the costliest, tried last and on
+// non-cardinal conflicts only) is not run but marked (Conflict::gr_pending), for
+// resolve_generalised_rectangle when the conflict could be chosen. It only ever
+// raises a conflict in the choice order (to a generalised rectangle, of the same or a
+// higher class), so a search that resolves every pending conflict that could beat its
+// choice chooses as if all were resolved. Not for the CG heuristic, which counts
+// cardinal conflicts (the other heuristics do not depend on it: a cardinal
+// generalised rectangle is a pair of agents with incompatible MDDs).
+void classify_conflicts(SearchContext& ctx, CTNode& node, bool defer_gr = false);
 
 // Classifies one conflict of the node (its class, kind and head-on flags).
-void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c);
+void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c, bool defer_gr = false);
+
+// Runs the generalised-rectangle reasoning deferred on c, if any.
+void resolve_generalised_rectangle(SearchContext& ctx, CTNode& node, Conflict& c);
 
 }  // namespace hocbs

@@ -149,6 +149,14 @@ class HighLevel {
     // With proof logging: records the tree explored in the log (docs/certificates.md).
     void log_tree();
     const Conflict& choose_conflict(CTNode& node);
+    // Whether generalised-rectangle reasoning waits until a conflict could be chosen
+    // (classify_conflicts): with conflict priorities and a heuristic that does not
+    // count cardinal conflicts, unless the limits ask for it eagerly (a self-check).
+    bool defer_gr() const {
+        const SolverConfig& config = ctx_.config();
+        return config.generalised_rectangle && config.prioritize_conflicts &&
+               config.heuristic != Heuristic::kCG && !ctx_.limits().eager_generalised_rectangle;
+    }
     bool adopt_bypass(CTNode& node, const CTNode& child);
     void finish(SolveStatus status) { result_.status = status; }
     void raise_lower_bound(long long bound) {
@@ -166,7 +174,7 @@ class HighLevel {
 };
 
 int HighLevel::compute_h(CTNode& node) {
-    if (ctx_.config().heuristic != Heuristic::kNone) classify_conflicts(ctx_, node);
+    if (ctx_.config().heuristic != Heuristic::kNone) classify_conflicts(ctx_, node, defer_gr());
     if (!ctx_.limits().proof) return heuristic_.compute(ctx_, node);
     std::vector<HeuristicEdge> edges;
     const int h = heuristic_.compute(ctx_, node, &edges);
@@ -257,7 +265,7 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
 }
 
 const Conflict& HighLevel::choose_conflict(CTNode& node) {
-    classify_conflicts(ctx_, node);
+    classify_conflicts(ctx_, node, defer_gr());
     const bool prioritize = ctx_.config().prioritize_conflicts;
     // Ties within a class and kind (docs/solver.md): a fixed pseudo-random order, a hash
     // of the conflict mixed with the seed; with "!earliest" the earliest first, hashed
@@ -312,9 +320,28 @@ const Conflict& HighLevel::choose_conflict(CTNode& node) {
     };
     const Conflict* best = &node.conflicts.front();
     std::uint64_t best_key = hashed ? tie_key(*best) : 0;
+    bool pending = false;
     for (const Conflict& c : node.conflicts) {
+        pending = pending || c.gr_pending;
         const std::uint64_t key = hashed ? tie_key(c) : 0;
         if (before(c, key, *best, best_key)) best = &c, best_key = key;
+    }
+    if (!pending) return *best;
+    // Deferred generalised-rectangle reasoning: run on each conflict that could beat the
+    // choice so far if it became a cardinal generalised rectangle (the most it can
+    // become; it never falls in the order). The choice only rises, so one pass finds
+    // the conflict that resolving them all would choose.
+    for (Conflict& c : node.conflicts) {
+        if (!c.gr_pending) continue;
+        const std::uint64_t key = hashed ? tie_key(c) : 0;
+        if (&c != best) {
+            Conflict most = c;
+            most.cls = ConflictClass::kCardinal;
+            most.kind = ConflictKind::kGeneralisedRectangle;
+            if (!before(most, key, *best, best_key)) continue;
+        }
+        resolve_generalised_rectangle(ctx_, node, c);
+        if (&c != best && before(c, key, *best, best_key)) best = &c, best_key = key;
     }
     return *best;
 }

@@ -51,6 +51,9 @@ struct Conflict {
     ConflictKind kind = ConflictKind::kStandard;  // set by the classification
     bool head_on_for_a1 = false;                  // set by the head-on identification (Section 3.1)
     bool head_on_for_a2 = false;
+    // Generalised-rectangle reasoning is still to be tried on it (cbs/classify.hpp):
+    // it may raise the kind to kGeneralisedRectangle and the class.
+    bool gr_pending = false;
 
     Cell vertex() const { return u; }
     bool operator==(const Conflict& o) const {
@@ -66,6 +69,7 @@ inline void forget_class(Conflict& c) {
     c.cls = ConflictClass::kUnknown;
     c.kind = ConflictKind::kStandard;
     c.head_on_for_a1 = c.head_on_for_a2 = false;
+    c.gr_pending = false;
 }
 
 // Every vertex and edge conflict between the two paths, in time order, a1 < a2 as

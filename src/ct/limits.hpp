@@ -67,6 +67,10 @@ struct Limits {
     // classified afresh and compared; mismatches are counted in
     // Stats::kept_class_mismatches. Costs a classification per kept conflict.
     bool check_kept_classes = false;
+    // Self-check (tests): generalised-rectangle reasoning on every conflict it applies
+    // to when the node is classified, not deferred until the conflict could be chosen
+    // (cbs/classify.hpp). The choices, hence the search, must be the same.
+    bool eager_generalised_rectangle = false;
 };
 
 }  // namespace hocbs

@@ -118,15 +118,59 @@ std::array<int, 5> signature_part(const Constraint& c) {
     return {static_cast<int>(c.kind), c.cell, c.cell2, c.t, c.t2};
 }
 
+// Sorted, without repeats, as bytes.
+std::string canonical_signature(std::vector<std::array<int, 5>>& parts) {
+    std::sort(parts.begin(), parts.end());
+    parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+    std::string out(parts.size() * sizeof(parts[0]), '\0');
+    if (!parts.empty()) std::memcpy(out.data(), parts.data(), out.size());
+    return out;
+}
+
 }  // namespace
 
 std::string SearchContext::constraint_signature(const CTNode& node, int agent) const {
     std::vector<std::array<int, 5>> parts;
     for (const Constraint& c : constraints_of(node, agent)) parts.push_back(signature_part(c));
-    std::sort(parts.begin(), parts.end());
-    parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
-    std::string out(parts.size() * sizeof(parts[0]), '\0');
-    if (!parts.empty()) std::memcpy(out.data(), parts.data(), out.size());
+    return canonical_signature(parts);
+}
+
+SearchContext::Signatures SearchContext::constraint_signatures(
+    const CTNode& node, const std::vector<char>& wanted) const {
+    const int k = num_agents();
+    // (agent, part) for every wanted agent's own constraints, length constraints
+    // apart: sorted, they come agent by agent.
+    std::vector<std::pair<int, std::array<int, 5>>> own, lengths;
+    for (const CTNode* n = &node; n != nullptr; n = n->parent) {
+        for (const Constraint& c : n->constraints) {
+            if (c.kind == ConstraintKind::kLengthMax) {
+                lengths.emplace_back(c.agent, signature_part(c));
+            } else if (c.agent >= 0 && c.agent < k && wanted[c.agent]) {
+                own.emplace_back(c.agent, signature_part(c));
+            }
+        }
+    }
+    for (auto* parts : {&own, &lengths}) {
+        std::sort(parts->begin(), parts->end());
+        parts->erase(std::unique(parts->begin(), parts->end()), parts->end());
+    }
+    constexpr std::size_t kPart = sizeof(std::array<int, 5>);
+    Signatures out;
+    out.own_bytes.resize(own.size() * kPart);
+    out.spans.assign(static_cast<std::size_t>(k), {0, 0});
+    for (std::size_t i = 0; i < own.size(); ++i) {
+        const int a = own[i].first;
+        if (out.spans[a].second == 0) out.spans[a].first = i * kPart;
+        out.spans[a].second += kPart;
+        std::memcpy(out.own_bytes.data() + i * kPart, own[i].second.data(), kPart);
+    }
+    constexpr std::size_t kLength = sizeof(int) + kPart;
+    out.shared_bytes.resize(lengths.size() * kLength);
+    for (std::size_t i = 0; i < lengths.size(); ++i) {
+        std::memcpy(out.shared_bytes.data() + i * kLength, &lengths[i].first, sizeof(int));
+        std::memcpy(out.shared_bytes.data() + i * kLength + sizeof(int), lengths[i].second.data(),
+                    kPart);
+    }
     return out;
 }
 

@@ -57,6 +57,23 @@ class SearchContext {
     // constraints_of(node, agent) in a canonical form (sorted, as bytes): equal
     // signatures mean equal constraints, hence the same optimal cost and MDD.
     std::string constraint_signature(const CTNode& node, int agent) const;
+    // Keys for the constraints on each agent a with wanted[a] set, from one walk up the
+    // tree (not one per agent): for one agent a, equal keys mean equal
+    // constraints_of(node, a), as with constraint_signature, but not the other way
+    // round (nor for two agents). The key of a is own(a), a's own constraints but the
+    // length constraints (sorted, as bytes), and shared(), every length constraint at
+    // the node with its agent (sorted, as bytes): they reserve their goals against
+    // every agent, so they are written once for all rather than once per agent.
+    struct Signatures {
+        std::string shared_bytes;
+        std::string own_bytes;                                   // one agent after another
+        std::vector<std::pair<std::size_t, std::size_t>> spans;  // offset, size per agent
+        std::string_view own(int agent) const {
+            return std::string_view(own_bytes).substr(spans[agent].first, spans[agent].second);
+        }
+        std::string_view shared() const { return shared_bytes; }
+    };
+    Signatures constraint_signatures(const CTNode& node, const std::vector<char>& wanted) const;
     // Does `node` (or an ancestor) constrain `agent` at all?
     bool has_constraints(const CTNode& node, int agent) const;
     // An optimal path for `agent` under `node`'s constraints plus `extra`, ties broken

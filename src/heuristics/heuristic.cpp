@@ -2,6 +2,7 @@
 #include "heuristics/heuristic.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -118,6 +119,7 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
                                outer.empty() ? a2 : outer[static_cast<std::size_t>(a2)]};
     }
     limits.check_kept_classes = ctx.limits().check_kept_classes;
+    limits.eager_generalised_rectangle = ctx.limits().eager_generalised_rectangle;
     const DistanceTable distances = ctx.distances().select({a1, a2});
     const Result r = solve_pair_(pair, sub, limits, constraints, &distances);
     ctx.stats().kept_class_mismatches += r.stats.kept_class_mismatches;
@@ -161,34 +163,55 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
     }
     // Dependency and weight of a pair are functions of the two agents' constraints
     // (which fix their costs and MDDs), so they are memoised under those.
-    std::unordered_map<int, std::string> signatures, parent_signatures;
-    auto signature_in = [&](std::unordered_map<int, std::string>& cache, const CTNode& n,
-                            int a) -> const std::string& {
-        auto it = cache.find(a);
-        if (it == cache.end()) it = cache.emplace(a, ctx.constraint_signature(n, a)).first;
-        return it->second;
-    };
-    auto signature_of = [&](int a) -> const std::string& {
-        return signature_in(signatures, node, a);
-    };
-    auto key_of = [](const std::pair<int, int>& p, const std::string& s1, const std::string& s2) {
-        return std::to_string(p.first) + '/' + std::to_string(p.second) + '/' +
-               std::to_string(s1.size()) + ':' + s1 + s2;
-    };
+    // The keys of the constraints on every agent in a pair (one walk up the tree), at
+    // the node and (rarely needed) at its parent.
+    std::vector<char> in_pair(static_cast<std::size_t>(k), 0);
+    for (const auto& [i, j] : pairs) in_pair[i] = in_pair[j] = 1;
+    const SearchContext::Signatures signatures = ctx.constraint_signatures(node, in_pair);
+    std::optional<SearchContext::Signatures> parent_signatures;
     // Bounded by the bytes of its keys (about 64 MB; keys grow with the constraints):
     // emptied between nodes, never while this node holds references into it.
     if (memo_bytes_ > (std::size_t{64} << 20)) {
         memo_.clear();
+        shared_ids_.clear();
         memo_bytes_ = 0;
     }
+    // The length constraints (the keys' shared part) stand in the memo's keys as a
+    // number, the same for every pair (-1: not seen yet, so nothing memoised under it).
+    auto shared_id = [&](const SearchContext::Signatures& s, bool add) {
+        const auto it = shared_ids_.find(s.shared_bytes);
+        if (it != shared_ids_.end() || !add) return it == shared_ids_.end() ? -1 : it->second;
+        memo_bytes_ += s.shared().size();
+        const int id = static_cast<int>(shared_ids_.size());
+        shared_ids_.emplace(s.shared_bytes, id);
+        return id;
+    };
+    const int node_shared = shared_id(signatures, true);
+    int parent_shared = -1;
+    // The memo's key: the pair, the length constraints, the sizes, then the keys of the
+    // two agents' own constraints (equal keys: the same constraints on both).
+    std::string key;
+    auto key_of = [&key](const std::pair<int, int>& p, const SearchContext::Signatures& s,
+                         int shared) -> const std::string& {
+        const std::string_view s1 = s.own(p.first), s2 = s.own(p.second);
+        key.clear();
+        const int head[5] = {p.first, p.second, shared, static_cast<int>(s1.size()),
+                             static_cast<int>(s2.size())};
+        key.append(reinterpret_cast<const char*>(head), sizeof head);
+        key.append(s1);
+        key.append(s2);
+        return key;
+    };
     std::vector<std::pair<int, int>> dependent;
     std::vector<PairEntry*> entries;
     for (const auto& p : pairs) {
         // (References into an unordered_map stay valid.)
-        std::string key = key_of(p, signature_of(p.first), signature_of(p.second));
-        const std::size_t key_bytes = key.size();
-        const auto [slot, inserted] = memo_.try_emplace(std::move(key));
-        if (inserted) memo_bytes_ += key_bytes;
+        key_of(p, signatures, node_shared);
+        auto slot = memo_.find(key);
+        if (slot == memo_.end()) {
+            memo_bytes_ += key.size();
+            slot = memo_.emplace(key, PairEntry{}).first;
+        }
         PairEntry& entry = slot->second;
         // A pair whose sub-search was cut short at the parent is not searched again:
         // the parent's bound holds here too (the child's constraints on the two agents
@@ -196,8 +219,13 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
         // again mostly meets the same plateau.
         if (entry.pair_cost < 0 && node.parent != nullptr) {
             const CTNode& parent = *node.parent;
-            const auto it = memo_.find(key_of(p, signature_in(parent_signatures, parent, p.first),
-                                              signature_in(parent_signatures, parent, p.second)));
+            if (!parent_signatures) {
+                parent_signatures = ctx.constraint_signatures(parent, in_pair);
+                parent_shared = shared_id(*parent_signatures, false);
+            }
+            const auto it = parent_shared < 0
+                                ? memo_.end()
+                                : memo_.find(key_of(p, *parent_signatures, parent_shared));
             if (it != memo_.end() && it->second.limited && it->second.pair_cost >= 0) {
                 entry.pair_cost = it->second.pair_cost;
                 entry.limited = true;

@@ -53,7 +53,9 @@ class HeuristicCalculator {
     int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry);
     PairSolver solve_pair_;
     std::unordered_map<std::string, PairEntry> memo_;
-    std::size_t memo_bytes_ = 0;  // of memo_'s keys
+    // The length constraints of memo_'s keys, numbered (emptied with memo_).
+    std::unordered_map<std::string, int> shared_ids_;
+    std::size_t memo_bytes_ = 0;  // of memo_'s and shared_ids_'s keys
     long long pair_solves_ = 0;
     long long memo_hits_ = 0;
 };

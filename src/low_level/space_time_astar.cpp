@@ -5,7 +5,6 @@
 #include <bit>
 #include <cassert>
 #include <cstdint>
-#include <queue>
 #include <tuple>
 #include <unordered_map>
 
@@ -261,25 +260,61 @@ std::vector<std::pair<Cell, int>> earliest_blocks(const ConstraintTable& table) 
 std::vector<int> deadlines(const Grid& grid, Cell goal,
                            const std::vector<std::pair<Cell, int>>& blocks) {
     constexpr int kNone = kNoDeadline;
-    std::vector<int> until(static_cast<std::size_t>(grid.num_cells()), kNone);
-    for (const auto& [cell, from] : blocks) until[cell] = std::min(until[cell], from);
-    std::vector<int> deadline(static_cast<std::size_t>(grid.num_cells()), -1);
+    const std::size_t n_cells = static_cast<std::size_t>(grid.num_cells());
+    std::vector<int> until(n_cells, kNone);
+    int latest = -1;  // the latest finite until[c] - 1
+    for (const auto& [cell, from] : blocks) {
+        until[cell] = std::min(until[cell], from);
+        latest = std::max(latest, from - 1);
+    }
+    std::vector<int> deadline(n_cells, -1);
     if (!grid.is_free(goal)) return deadline;
-    // Largest deadline first (a max-min path problem).
-    std::priority_queue<std::pair<int, Cell>> heap;
-    deadline[goal] = until[goal] == kNone ? kNone : until[goal] - 1;
-    heap.push({deadline[goal], goal});
-    while (!heap.empty()) {
-        const auto [dl, c] = heap.top();
-        heap.pop();
-        if (dl != deadline[c]) continue;
-        for (Cell n : grid.neighbours(c)) {
-            const int via = dl == kNone ? kNone : dl - 1;
-            const int cand = std::min(via, until[n] == kNone ? kNone : until[n] - 1);
-            if (cand > deadline[n]) {
-                deadline[n] = cand;
-                heap.push({cand, n});
+    auto capped = [&](Cell n, int via) {
+        return std::min(via, until[n] == kNone ? kNone : until[n] - 1);
+    };
+    // Largest deadline first (a max-min path problem), in two phases. First the cells
+    // joined to the goal by unblocked cells: no deadline (a breadth-first search).
+    std::vector<Cell> frontier;
+    if (until[goal] == kNone) {
+        deadline[goal] = kNone;
+        frontier.push_back(goal);
+        for (std::size_t i = 0; i < frontier.size(); ++i) {
+            for (Cell n : grid.neighbours(frontier[i])) {
+                if (until[n] == kNone && deadline[n] != kNone) {
+                    deadline[n] = kNone;
+                    frontier.push_back(n);
+                }
             }
+        }
+    }
+    // Then the finite deadlines, at most `latest`, from the largest down: one bucket per
+    // value (a cell may be in several; only its current value counts).
+    if (latest < 0) return deadline;
+    // (Scratch reused across calls on this thread: emptied, its capacity kept.)
+    thread_local std::vector<std::vector<Cell>> bucket;
+    if (bucket.size() < static_cast<std::size_t>(latest) + 1)
+        bucket.resize(static_cast<std::size_t>(latest) + 1);
+    for (int v = 0; v <= latest; ++v) bucket[v].clear();
+    auto offer = [&](Cell n, int cand) {
+        if (cand > deadline[n]) {
+            deadline[n] = cand;
+            bucket[cand].push_back(n);
+        }
+    };
+    if (until[goal] == kNone) {
+        for (Cell c : frontier)
+            for (Cell n : grid.neighbours(c))
+                if (until[n] != kNone) offer(n, capped(n, kNone));
+    } else {
+        offer(goal, until[goal] - 1);
+    }
+    for (int v = latest; v >= 0; --v) {
+        // (Offers from a cell of value v go to buckets below v: the loop below never
+        // sees its own bucket grow.)
+        for (std::size_t i = 0; i < bucket[v].size(); ++i) {
+            const Cell c = bucket[v][i];
+            if (deadline[c] != v) continue;  // raised since
+            for (Cell n : grid.neighbours(c)) offer(n, capped(n, v - 1));
         }
     }
     return deadline;

@@ -314,11 +314,15 @@ std::optional<GeneralisedRectangle> find_generalised_rectangle(SearchContext& ct
     return best;
 }
 
-bool classify_generalised_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
+bool generalised_rectangle_applies(const Conflict& c) {
     // Non-cardinal conflicts only (after rectangle reasoning): on movingai-100 samples a
     // GR in place of a semi-cardinal or cardinal conflict cost CT nodes, even when the GR
     // was cardinal (docs/RESULTS.md); CBSH2-RTC likewise leaves cardinal conflicts alone.
-    if (c.type != ConflictType::kVertex || c.cls != ConflictClass::kNonCardinal) return false;
+    return c.type == ConflictType::kVertex && c.cls == ConflictClass::kNonCardinal;
+}
+
+bool classify_generalised_rectangle(SearchContext& ctx, CTNode& node, Conflict& c) {
+    if (!generalised_rectangle_applies(c)) return false;
     const std::optional<GeneralisedRectangle> r = find_generalised_rectangle(ctx, node, c);
     // A box rectangle gives way only to a GR of a higher class.
     if (!r || (c.kind != ConflictKind::kStandard && r->cls == c.cls)) return false;

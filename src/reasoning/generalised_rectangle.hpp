@@ -86,6 +86,8 @@ std::vector<char> gr_ends_apart(const Grid& grid, std::span<const Cell> area,
 std::optional<GeneralisedRectangle> find_generalised_rectangle(SearchContext& ctx, CTNode& node,
                                                                const Conflict& c);
 
+// Whether classify_generalised_rectangle tries c: a vertex conflict still non-cardinal.
+bool generalised_rectangle_applies(const Conflict& c);
 // If c is a non-cardinal vertex conflict and a GR stands behind it (of a higher class
 // than a box rectangle already found for c), marks c.kind = kGeneralisedRectangle and
 // sets its class. Returns whether it did.

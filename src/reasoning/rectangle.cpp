@@ -223,6 +223,7 @@ std::optional<Rectangle> find_rectangle(SearchContext& ctx, CTNode& node, const 
     // Every box the segments form, largest first.
     const bool cardinal_only = ctx.config().rectangle_cardinal_only;
     std::vector<std::pair<Rectangle, Frame>> boxes;
+    boxes.reserve(segs1.size() * segs2.size());
     for (const Segment& seg1 : segs1)
         for (const Segment& seg2 : segs2) {
             Frame frame;

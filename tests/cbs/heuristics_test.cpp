@@ -157,6 +157,75 @@ TEST_CASE("heuristics: a head-on corridor meeting has h >= 1 under CG and WDG") 
 // not searched again at its children (whose constraints on the pair include the
 // parent's, so the parent's bound holds there), while an exact pair result is only
 // reused under equal constraints.
+TEST_CASE("heuristics: equal memo keys of two agents' constraints mean equal constraints") {
+    // SearchContext::constraint_signatures, the WDG memo's keys (an agent's own
+    // constraints, and every length constraint once), against constraint_signature
+    // (the canonical form of constraints_of): for one agent, equal keys must mean equal
+    // signatures (the memo's keys name the agents too: an agent's own length
+    // constraint and another's mean different things). Drawn from a small pool, so that
+    // equal keys are common.
+    const Instance inst = test::make_instance(
+        {"....", "....", "....", "...."},
+        {{{0, 0}, {3, 3}}, {{3, 0}, {0, 3}}, {{0, 3}, {3, 0}}, {{3, 3}, {0, 0}}});
+    const DistanceTable distances(inst);
+    const SolverConfig config = *config_from_name("WDG");
+    rc::prop("keys are sound", [&] {
+        Limits limits;
+        Stats stats;
+        SearchContext ctx(inst, distances, config, limits, stats);
+        const int depth = *rc::gen::inRange(1, 6);
+        std::vector<std::unique_ptr<CTNode>> chain;
+        for (int d = 0; d < depth; ++d) {
+            auto node = std::make_unique<CTNode>();
+            node->parent = chain.empty() ? nullptr : chain.back().get();
+            node->depth = d;
+            const int n = *rc::gen::inRange(0, 3);
+            for (int i = 0; i < n; ++i) {
+                const int a = *rc::gen::inRange(0, 4);
+                const Cell v = *rc::gen::inRange(0, 3);
+                const int t = *rc::gen::inRange(1, 4);
+                switch (*rc::gen::inRange(0, 4)) {
+                    case 0:
+                        node->constraints.push_back(Constraint::vertex(a, v, t));
+                        break;
+                    case 1:
+                        node->constraints.push_back(Constraint::edge(a, v, v + 1, t));
+                        break;
+                    case 2:
+                        node->constraints.push_back(Constraint::range(a, v, t, kForever));
+                        break;
+                    default:
+                        node->constraints.push_back(Constraint::length_max(a, v, t));
+                        break;
+                }
+            }
+            chain.push_back(std::move(node));
+        }
+        struct Keyed {
+            std::string key, signature;
+        };
+        std::vector<Keyed> all;
+        const std::vector<char> wanted(4, 1);
+        for (const auto& node : chain) {
+            const SearchContext::Signatures s = ctx.constraint_signatures(*node, wanted);
+            for (int a = 0; a < 4; ++a) {
+                std::string key = std::to_string(a) + "/" + std::to_string(s.own(a).size()) + ":";
+                key.append(s.own(a));
+                key.append(s.shared());
+                all.push_back({key, ctx.constraint_signature(*node, a)});
+            }
+        }
+        int equal_keys = 0;
+        for (const Keyed& x : all)
+            for (const Keyed& y : all) {
+                if (x.key != y.key) continue;
+                ++equal_keys;
+                RC_ASSERT(x.signature == y.signature);
+            }
+        RC_CLASSIFY(equal_keys > static_cast<int>(all.size()), "some keys equal");
+    });
+}
+
 TEST_CASE("heuristics: a WDG pair cut short at the parent is not searched again at the child") {
     const Instance inst = test::bundled("corridor-pocket", 2);
     const DistanceTable distances(inst);

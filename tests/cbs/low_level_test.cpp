@@ -388,6 +388,51 @@ TEST_CASE("low level: a cell blocked for good that the agent can no longer pass 
     }
 }
 
+TEST_CASE("low level: deadlines equal the max-min fixpoint (property)") {
+    // deadline[n] = min(until[n] - 1, max over neighbours c of deadline[c] - 1), the goal
+    // unbounded unless blocked itself: solved here by iterating to the fixpoint from
+    // "never", the largest solution as the goal's value seeds it.
+    rc::prop("deadlines() is the fixpoint", [] {
+        const int w = *rc::gen::inRange(1, 9);
+        const int h = *rc::gen::inRange(1, 9);
+        std::vector<bool> blocked(static_cast<std::size_t>(w * h));
+        for (auto&& b : blocked) b = *rc::gen::inRange(0, 100) < 20;
+        const Grid grid(w, h, blocked);
+        const Cell goal = *rc::gen::inRange(0, w * h);
+        std::vector<std::pair<Cell, int>> blocks;
+        const int n = *rc::gen::inRange(0, 12);
+        for (int i = 0; i < n; ++i)
+            blocks.emplace_back(*rc::gen::inRange(0, w * h), *rc::gen::inRange(0, 20));
+        const std::vector<int> got = deadlines(grid, goal, blocks);
+
+        std::vector<int> until(static_cast<std::size_t>(w * h), kNoDeadline);
+        for (const auto& [c, from] : blocks) until[c] = std::min(until[c], from);
+        auto cap = [&](Cell c, int v) {
+            return until[c] == kNoDeadline ? v : std::min(v, until[c] - 1);
+        };
+        std::vector<int> want(static_cast<std::size_t>(w * h), -1);
+        if (grid.is_free(goal)) {
+            want[goal] = cap(goal, kNoDeadline);
+            for (bool changed = true; changed;) {
+                changed = false;
+                for (Cell c = 0; c < w * h; ++c) {
+                    if (!grid.is_free(c)) continue;
+                    for (Cell nb : grid.neighbours(c)) {
+                        if (want[nb] < 0) continue;
+                        const int via = want[nb] == kNoDeadline ? kNoDeadline : want[nb] - 1;
+                        const int cand = std::max(cap(c, via), -1);
+                        if (cand > want[c]) {
+                            want[c] = cand;
+                            changed = true;
+                        }
+                    }
+                }
+            }
+        }
+        RC_ASSERT(got == want);
+    });
+}
+
 TEST_CASE("low level: no path is reported, not looped on") {
     const Instance inst = test::make_instance({"..@.."}, {{{0, 0}, {4, 0}}});
     const std::vector<int> dist = bfs_distances(inst.grid, inst.goals[0]);

@@ -48,6 +48,11 @@ std::vector<std::string> variants_under_test() {
     names.push_back("WDG+hrct!no-pseudo");
     // The paper's conflict order (head-on first) with corridor and target reasoning.
     names.push_back("WDG+hrct!headon-first");
+    // Generalised rectangles (the default), also with ICBS and with CG (which runs the
+    // GR reasoning at classification rather than deferring it: cbs/classify.hpp).
+    names.push_back("WDG+hrct!gr");
+    names.push_back("ICBS+r!gr");
+    names.push_back("CG+r!gr");
     return names;
 }
 

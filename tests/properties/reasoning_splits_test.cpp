@@ -347,6 +347,50 @@ TEST_CASE("properties: generalised rectangle splits lose no solution (enumerated
     }
 }
 
+TEST_CASE("properties: deferred generalised-rectangle reasoning chooses as eager reasoning does") {
+    // The search runs GR reasoning only on conflicts that could beat its choice
+    // (classify.hpp); Limits::eager_generalised_rectangle runs it on every conflict at
+    // classification. Same plan, same counts, same splits. Ten instances per case
+    // (rooms, where GR splits are made), so that the deferral decides often: with the
+    // bound on what a pending conflict can become set to its class instead of cardinal
+    // (a hand mutation), five per case failed after 55-72 cases in each of 3 runs.
+    SolverConfig alone = *config_from_name("ICBS");
+    alone.generalised_rectangle = true;
+    const std::vector<std::pair<std::string, SolverConfig>> configs = {
+        {"ICBS with GR alone", alone},
+        {"ICBS+r!gr", *config_from_name("ICBS+r!gr")},
+        {"WDG+hrct!gr", *config_from_name("WDG+hrct!gr")},
+        {"WDG+r!gr!pair-nodes=1", *config_from_name("WDG+r!gr!pair-nodes=1")}};
+    for (const auto& [name, config] : configs) {
+        INFO(name);
+        long long gr_splits = 0;
+        bool ran = false;  // (rc::prop is a Catch section: see above)
+        rc::prop("deferred GR of " + name, [&config = config, &gr_splits, &ran] {
+            ran = true;
+            for (int rep = 0; rep < 10; ++rep) {
+                const test::TinyInstance t = *rc::gen::oneOf(open_room(), pocket_room());
+                Limits limits;
+                limits.node_limit = 200;
+                limits.time_s = 1e6;
+                const Result deferred = solve(t.instance, config, limits);
+                limits.eager_generalised_rectangle = true;
+                const Result eager = solve(t.instance, config, limits);
+                if (const auto gr = eager.stats.splits.find("generalised_rectangle");
+                    gr != eager.stats.splits.end())
+                    gr_splits += gr->second;
+                RC_ASSERT(deferred.status == eager.status);
+                RC_ASSERT(deferred.plan == eager.plan);
+                RC_ASSERT(deferred.stats.ct_expanded == eager.stats.ct_expanded);
+                RC_ASSERT(deferred.stats.ct_generated == eager.stats.ct_generated);
+                RC_ASSERT(deferred.stats.ll_expanded == eager.stats.ll_expanded);
+                RC_ASSERT(deferred.stats.splits == eager.stats.splits);
+            }
+        });
+        INFO("generalised rectangle splits: " << gr_splits);
+        if (ran) CHECK(gr_splits > 0);
+    }
+}
+
 // Not in ctest (hidden): a search for a counterexample to the unguarded rectangle
 // split, e.g. RC_PARAMS="max_success=100000" property_tests "[.explore]".
 TEST_CASE("explore: the unguarded rectangle split", "[.explore]") {
