@@ -38,39 +38,66 @@ int position(std::span<const Cell> cells, Cell v) {
 
 }  // namespace
 
+GrFrame::GrFrame(const Grid& grid, std::span<const Cell> area, std::span<const int> tau_,
+                 std::span<const int> index)
+    : tau(tau_) {
+    const std::size_t n = area.size();
+    if (n == 0) return;
+    tmin = *std::min_element(tau.begin(), tau.end());
+    tmax = *std::max_element(tau.begin(), tau.end());
+    order.resize(n);
+    for (std::size_t k = 0; k < n; ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return tau[x] < tau[y]; });
+    succ_begin.resize(n + 1);
+    for (std::size_t k = 0; k < n; ++k) {
+        succ_begin[k] = succ.size();
+        for (Cell w : grid.neighbours(area[k])) {
+            const int j = index[static_cast<std::size_t>(w)];
+            if (j >= 0 && tau[static_cast<std::size_t>(j)] == tau[k] + 1)
+                succ.push_back(static_cast<std::size_t>(j));
+        }
+    }
+    succ_begin[n] = succ.size();
+}
+
+std::vector<char> GrFrame::reach(const std::vector<char>& entry) const {
+    std::vector<char> from(order.size(), 0);
+    for (std::size_t k : order) {
+        if (entry[k]) from[k] = 1;
+        if (from[k])
+            for (std::size_t i = succ_begin[k]; i < succ_begin[k + 1]; ++i) from[succ[i]] = 1;
+    }
+    return from;
+}
+
 std::vector<char> gr_ends_apart(const Grid& grid, std::span<const Cell> area,
                                 std::span<const int> tau, std::span<const int> index,
                                 const std::vector<char>& entry, const std::vector<char>& entry_o,
                                 const std::vector<char>& barrier_o) {
-    const std::size_t n = area.size();
+    const GrFrame frame(grid, area, tau, index);
+    return gr_ends_apart(frame, entry, frame.reach(entry), entry_o, frame.reach(entry_o),
+                         barrier_o);
+}
+
+std::vector<char> gr_ends_apart(const GrFrame& frame, const std::vector<char>& entry,
+                                const std::vector<char>& use, const std::vector<char>& entry_o,
+                                const std::vector<char>& reach_o,
+                                const std::vector<char>& barrier_o) {
+    const std::size_t n = frame.order.size();
     std::vector<char> apart(n, 0);
     if (n == 0) return apart;
+    const std::span<const int> tau = frame.tau;
+    const std::vector<std::size_t>& order = frame.order;
+    const int tmin = frame.tmin, tmax = frame.tmax;
     // In-step successors within the area.
     auto successors = [&](std::size_t k, auto&& f) {
-        for (Cell w : grid.neighbours(area[k])) {
-            const int j = index[static_cast<std::size_t>(w)];
-            if (j >= 0 && tau[static_cast<std::size_t>(j)] == tau[k] + 1)
-                f(static_cast<std::size_t>(j));
-        }
+        for (std::size_t i = frame.succ_begin[k]; i < frame.succ_begin[k + 1]; ++i)
+            f(frame.succ[i]);
     };
-    const int tmin = *std::min_element(tau.begin(), tau.end());
-    const int tmax = *std::max_element(tau.begin(), tau.end());
-    std::vector<std::size_t> order(n);
-    for (std::size_t k = 0; k < n; ++k) order[k] = k;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t x, std::size_t y) { return tau[x] < tau[y]; });
     // The cells the paths can use: reachable in step from an entry; for the other
     // agent, also reaching one of its barrier cells.
-    auto forward = [&](const std::vector<char>& e) {
-        std::vector<char> from(n, 0);
-        for (std::size_t k : order) {
-            if (e[k]) from[k] = 1;
-            if (from[k]) successors(k, [&](std::size_t j) { from[j] = 1; });
-        }
-        return from;
-    };
-    const std::vector<char> use = forward(entry);
-    std::vector<char> use_o = forward(entry_o);
+    std::vector<char> use_o = reach_o;
     {
         std::vector<char> to(n, 0);
         for (auto it = order.rbegin(); it != order.rend(); ++it) {
@@ -257,9 +284,12 @@ std::optional<GeneralisedRectangle> find_generalised_rectangle(SearchContext& ct
     // only where they must have met the other's (gr_ends_apart). Starting from one
     // agent's MDD exits, the other's barrier is made largest, then the first's again;
     // both orders are tried.
-    auto safe = [&](const std::vector<char>& e, const std::vector<char>& e_o,
+    const GrFrame frame(grid, area, tau, index);
+    const std::vector<char> r1 = frame.reach(e1), r2 = frame.reach(e2);
+    auto safe = [&](const std::vector<char>& e, const std::vector<char>& r,
+                    const std::vector<char>& e_o, const std::vector<char>& r_o,
                     const std::vector<char>& b_o) {
-        std::vector<char> b = gr_ends_apart(grid, area, tau, index, e, e_o, b_o);
+        std::vector<char> b = gr_ends_apart(frame, e, r, e_o, r_o, b_o);
         for (char& x : b) x = x == 1;
         return b;
     };
@@ -280,15 +310,18 @@ std::optional<GeneralisedRectangle> find_generalised_rectangle(SearchContext& ct
     std::optional<GeneralisedRectangle> best;
     std::size_t best_size = 0;
     for (int first = 1; first <= 2; ++first) {
+        // Each child must exclude the current path of its agent (checked as soon as the
+        // barrier is known: the other one is not computed for nothing).
         std::vector<char> B1, B2;
         if (first == 1) {
-            B2 = safe(e2, e1, b1);
-            B1 = safe(e1, e2, B2);
+            B2 = safe(e2, r2, e1, r1, b1);
+            if (!hits(p2, B2)) continue;
+            B1 = safe(e1, r1, e2, r2, B2);
         } else {
-            B1 = safe(e1, e2, b2);
-            B2 = safe(e2, e1, B1);
+            B1 = safe(e1, r1, e2, r2, b2);
+            if (!hits(p1, B1)) continue;
+            B2 = safe(e2, r2, e1, r1, B1);
         }
-        // Each child must exclude the current path of its agent.
         if (!hits(p1, B1) || !hits(p2, B2)) continue;
         assert(gr_paths_must_meet(grid, area, tau, index, e1, B1, e2, B2));
         const int cut = int{cuts(m1, B1)} + int{cuts(m2, B2)};

@@ -82,6 +82,25 @@ std::vector<char> gr_ends_apart(const Grid& grid, std::span<const Cell> area,
                                 const std::vector<char>& entry, const std::vector<char>& entry_o,
                                 const std::vector<char>& barrier_o);
 
+// What gr_ends_apart needs of an area, computed once for the several calls a search
+// for barriers makes: the cells in order of tau, each cell's in-step successors in the
+// area (tau one more), and the range of tau.
+struct GrFrame {
+    std::span<const int> tau;
+    std::vector<std::size_t> order;             // area indices by tau (ties by index)
+    std::vector<std::size_t> succ_begin, succ;  // successors of k: succ[succ_begin[k] ..]
+    int tmin = 0, tmax = 0;
+    GrFrame(const Grid& grid, std::span<const Cell> area, std::span<const int> tau,
+            std::span<const int> index);
+    // The area cells an in-step path from `entry` can reach.
+    std::vector<char> reach(const std::vector<char>& entry) const;
+};
+// gr_ends_apart with the frame and the reaches of both agents' entries given.
+std::vector<char> gr_ends_apart(const GrFrame& frame, const std::vector<char>& entry,
+                                const std::vector<char>& reach, const std::vector<char>& entry_o,
+                                const std::vector<char>& reach_o,
+                                const std::vector<char>& barrier_o);
+
 // The GR behind vertex conflict c at `node`, or nullopt (see above).
 std::optional<GeneralisedRectangle> find_generalised_rectangle(SearchContext& ctx, CTNode& node,
                                                                const Conflict& c);
