@@ -26,7 +26,7 @@ void classify_conflict(SearchContext& ctx, CTNode& node, Conflict& c, bool defer
     if (!target && !corridor) {
         // (The configuration of a variant name has GR only with +r; the split audit also
         // runs GR alone.)
-        if (ctx.config().rectangle) classify_rectangle(ctx, node, c);
+        if (ctx.config().rectangle && ctx.config().box_rectangles) classify_rectangle(ctx, node, c);
         // (Only on a conflict still non-cardinal: classify_generalised_rectangle checks.)
         if (ctx.config().generalised_rectangle) {
             if (defer_gr && generalised_rectangle_applies(c)) {

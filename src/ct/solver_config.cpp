@@ -35,6 +35,7 @@ std::string SolverConfig::name() const {
         out += "!rect-late";
     if (rectangle && rectangle_cardinal_only) out += "!rect-cardinal";
     if (rectangle && generalised_rectangle) out += "!gr";
+    if (rectangle && !box_rectangles) out += "!no-box";
     if (!count_conflict_pairs) out += "!count-conflicts";
     if (corridor && !pseudo_corridor) out += "!no-pseudo";
     if (!feasibility_test) out += "!no-feasibility";
@@ -136,6 +137,9 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
         } else if (tag == "gr") {
             if (!config.rectangle) return needs("+r");
             config.generalised_rectangle = true;
+        } else if (tag == "no-box") {
+            if (!config.rectangle) return needs("+r");
+            config.box_rectangles = false;
         } else if (tag == "count-conflicts") {
             config.count_conflict_pairs = false;
         } else if (tag == "headon-first") {
@@ -174,10 +178,12 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
             return reject(
                 "unknown tag '!" + std::string(tag) +
                 "' (tags: !no-bp, !bp, !one-order, !earliest, !rect-late, !rect-cardinal, !gr, "
-                "!count-conflicts, !headon-first, "
+                "!no-box, !count-conflicts, !headon-first, "
                 "!no-pseudo, !no-feasibility, !pair-nodes=N, !full-id, !unsafe:...)");
         }
     }
+    if (!config.box_rectangles && !config.generalised_rectangle)
+        return reject("the tag '!no-box' needs !gr (rectangle reasoning by GR alone)");
     return config;
 }
 
@@ -193,7 +199,8 @@ const std::vector<std::string>& variant_names() {
 // 4b8ce86 (WDG 79, WDG+r 78), 93 with WDG+hrct at 7c1dd58 (CBSH2-RTC 87 side by side);
 // generalised rectangles ("!gr") leave movingai-100 as it is (93 and 93, CT nodes
 // 1.004x) and take a 65-instance sample of the wide suite from 52 to 54 solved at
-// 20 s, CT nodes 0.73x.
+// 20 s, CT nodes 0.73x; side by side at 2ff94d6, 95 of movingai-100 at 10 s against
+// CBSH2-RTC's 87, CT nodes 0.953x.
 std::string default_variant() { return "WDG+hrct!gr"; }
 
 }  // namespace hocbs

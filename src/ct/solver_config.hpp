@@ -59,6 +59,9 @@ struct SolverConfig {
     // search; tried on vertex conflicts still non-cardinal after rectangle reasoning.
     // Tag "!gr" (with +r).
     bool generalised_rectangle = false;
+    // The box rectangles of reasoning/rectangle.hpp (with +r). Tag "!no-box" (with
+    // "!gr"): generalised rectangles only, as CBSH2-RTC's GR strategy (an experiment).
+    bool box_rectangles = true;
     // Ties between CT nodes of equal f, and bypasses, count the pairs of agents in
     // conflict (as CBSH2-RTC); tag "!count-conflicts": the conflicts themselves.
     bool count_conflict_pairs = true;

@@ -212,6 +212,12 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(config_from_name("WDG+r!rect-cardinal")->name() == "WDG+r!rect-cardinal");
     CHECK_FALSE(config_from_name("WDG+r")->rectangle_cardinal_only);
     CHECK_FALSE(config_from_name("WDG!rect-cardinal"));
+    // GR alone: "!no-box" needs "!gr" (in either order), which needs +r.
+    CHECK_FALSE(config_from_name("WDG+r!gr!no-box")->box_rectangles);
+    CHECK(config_from_name("WDG+r!no-box!gr")->name() == "WDG+r!gr!no-box");
+    CHECK(config_from_name("WDG+r!gr")->box_rectangles);
+    CHECK_FALSE(config_from_name("WDG+r!no-box"));
+    CHECK_FALSE(config_from_name("WDG!no-box"));
     // A rejected name says which part was rejected.
     auto why = [](const char* name) {
         std::string reason;
@@ -224,6 +230,7 @@ TEST_CASE("solver config: names round-trip; unknown names are rejected") {
     CHECK(why("WDG+hh") == "the suffix letter 'h' is given twice");
     CHECK(why("CBS+h") == "CBS has no conflict classification for '+h' (use ICBS+h)");
     CHECK(why("WDG!rect-late") == "the tag '!rect-late' needs +r");
+    CHECK(why("WDG+r!no-box") == "the tag '!no-box' needs !gr (rectangle reasoning by GR alone)");
     CHECK(why("WDG+r!pair-nodes=0") ==
           "the tag '!pair-nodes=0' needs a whole number of nodes from 1");
     CHECK_THAT(why("WDG+hrct!one-order!fast"),

@@ -53,6 +53,8 @@ std::vector<std::string> variants_under_test() {
     names.push_back("WDG+hrct!gr");
     names.push_back("ICBS+r!gr");
     names.push_back("CG+r!gr");
+    // Rectangle reasoning by GR alone (no box rectangles), as CBSH2-RTC's GR strategy.
+    names.push_back("WDG+hrct!gr!no-box");
     return names;
 }
 
