@@ -178,15 +178,16 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
     }
     // The length constraints (the keys' shared part) stand in the memo's keys as a
     // number, the same for every pair (-1: not seen yet, so nothing memoised under it).
-    auto shared_id = [&](const SearchContext::Signatures& s, bool add) {
+    auto shared_id = [&](const SearchContext::Signatures& s) {
         const auto it = shared_ids_.find(s.shared_bytes);
-        if (it != shared_ids_.end() || !add) return it == shared_ids_.end() ? -1 : it->second;
-        memo_bytes_ += s.shared().size();
-        const int id = static_cast<int>(shared_ids_.size());
-        shared_ids_.emplace(s.shared_bytes, id);
-        return id;
+        return it == shared_ids_.end() ? -1 : it->second;
     };
-    const int node_shared = shared_id(signatures, true);
+    int node_shared = shared_id(signatures);
+    if (node_shared < 0) {
+        node_shared = static_cast<int>(shared_ids_.size());
+        shared_ids_.emplace(signatures.shared_bytes, node_shared);
+        memo_bytes_ += signatures.shared_bytes.size();
+    }
     int parent_shared = -1;
     // The memo's key: the pair, the length constraints, the sizes, then the keys of the
     // two agents' own constraints (equal keys: the same constraints on both).
@@ -221,7 +222,7 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
             const CTNode& parent = *node.parent;
             if (!parent_signatures) {
                 parent_signatures = ctx.constraint_signatures(parent, in_pair);
-                parent_shared = shared_id(*parent_signatures, false);
+                parent_shared = shared_id(*parent_signatures);
             }
             const auto it = parent_shared < 0
                                 ? memo_.end()

@@ -317,12 +317,13 @@ std::optional<GeneralisedRectangle> find_generalised_rectangle(SearchContext& ct
             B2 = safe(e2, r2, e1, r1, b1);
             if (!hits(p2, B2)) continue;
             B1 = safe(e1, r1, e2, r2, B2);
+            if (!hits(p1, B1)) continue;
         } else {
             B1 = safe(e1, r1, e2, r2, b2);
             if (!hits(p1, B1)) continue;
             B2 = safe(e2, r2, e1, r1, B1);
+            if (!hits(p2, B2)) continue;
         }
-        if (!hits(p1, B1) || !hits(p2, B2)) continue;
         assert(gr_paths_must_meet(grid, area, tau, index, e1, B1, e2, B2));
         const int cut = int{cuts(m1, B1)} + int{cuts(m2, B2)};
         const ConflictClass cls = cut == 2   ? ConflictClass::kCardinal
