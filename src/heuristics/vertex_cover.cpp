@@ -222,4 +222,137 @@ int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
     return total;
 }
 
+namespace {
+
+// One component of the hypergraph cover, vertices 0..m-1; nullopt past the step budget.
+// Vertices are assigned heaviest first; a constraint is closed by its last member
+// (in that order), whose value must make up what the others leave.
+std::optional<int> hypercover_component(int m, std::vector<WeightedHyperedge> local,
+                                        long long budget, Budget* limits, int* greedy) {
+    std::vector<int> load(m, 0);
+    for (const WeightedHyperedge& e : local)
+        for (int v : e.members) load[v] += e.weight;
+    std::vector<int> order(m);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return load[a] > load[b]; });
+    std::vector<int> rank(m);
+    for (int i = 0; i < m; ++i) rank[order[i]] = i;
+    for (WeightedHyperedge& e : local) {
+        for (int& v : e.members) v = rank[v];
+        std::sort(e.members.begin(), e.members.end());
+    }
+    std::stable_sort(local.begin(), local.end(),
+                     [](const WeightedHyperedge& a, const WeightedHyperedge& b) {
+                         return a.weight > b.weight;
+                     });  // heaviest first, for the greedy bound
+    std::vector<std::vector<int>> closing(m), touching(m);  // constraint indices
+    for (std::size_t c = 0; c < local.size(); ++c) {
+        closing[local[c].members.back()].push_back(static_cast<int>(c));
+        for (int v : local[c].members) touching[v].push_back(static_cast<int>(c));
+    }
+    std::vector<int> x(m, 0), need(m, 0);
+    std::vector<char> used(m, 0);
+    // What constraint c still misses over its members >= from, given x below from.
+    auto missing = [&](const WeightedHyperedge& e, int from) {
+        int miss = e.weight;
+        for (int v : e.members)
+            if (v < from) miss -= x[v];
+        return miss;
+    };
+    // A lower bound on the values of the vertices >= from: their needs (constraints
+    // with one member left), plus the shortfalls of vertex-disjoint constraints with
+    // two or more members left.
+    auto bound_from = [&](int from) {
+        int bound = 0;
+        for (int w = from; w < m; ++w) {
+            need[w] = 0;
+            for (int c : closing[w]) {
+                const WeightedHyperedge& e = local[static_cast<std::size_t>(c)];
+                if (e.members.size() < 2 || e.members[e.members.size() - 2] < from)
+                    need[w] = std::max(need[w], missing(e, from));
+            }
+            bound += need[w];
+        }
+        std::fill(used.begin(), used.end(), 0);
+        for (const WeightedHyperedge& e : local) {
+            int open = 0;
+            bool free = true;
+            for (int v : e.members)
+                if (v >= from) ++open, free = free && !used[v];
+            if (open < 2 || !free) continue;
+            int miss = missing(e, from);
+            for (int v : e.members)
+                if (v >= from) miss -= need[v];
+            if (miss <= 0) continue;
+            for (int v : e.members)
+                if (v >= from) used[v] = 1;
+            bound += miss;
+        }
+        return bound;
+    };
+    *greedy = bound_from(0);
+    int best = 0;  // every vertex at its heaviest constraint: a cover
+    for (int v = 0; v < m; ++v) {
+        int mx = 0;
+        for (int c : touching[v]) mx = std::max(mx, local[static_cast<std::size_t>(c)].weight);
+        best += mx;
+    }
+    bool exhausted = false;
+    std::function<void(int, int)> assign = [&](int v, int sum) {
+        if (exhausted || --budget < 0) {
+            exhausted = true;
+            return;
+        }
+        if (limits) limits->poll();
+        if (v == m) {
+            best = std::min(best, sum);
+            return;
+        }
+        if (sum + bound_from(v) >= best) return;
+        const int lo = need[v];
+        int top = lo;
+        for (int c : touching[v]) top = std::max(top, missing(local[static_cast<std::size_t>(c)], v));
+        for (int value = top; value >= lo && !exhausted; --value) {
+            x[v] = value;
+            assign(v + 1, sum + value);
+        }
+        x[v] = 0;
+    };
+    assign(0, 0);
+    if (exhausted) return std::nullopt;
+    return best;
+}
+
+}  // namespace
+
+int minimum_weighted_hypergraph_cover(int n, const std::vector<WeightedEdge>& edges,
+                                      const std::vector<WeightedHyperedge>& hyperedges,
+                                      long long step_budget, Budget* budget) {
+    std::vector<WeightedHyperedge> all;
+    for (const WeightedEdge& e : edges)
+        if (e.u != e.v) all.push_back({{e.u, e.v}, e.weight});
+    for (const WeightedHyperedge& e : hyperedges) all.push_back(e);
+    std::vector<std::pair<int, int>> links;
+    for (const WeightedHyperedge& e : all)
+        for (std::size_t i = 1; i < e.members.size(); ++i)
+            links.emplace_back(e.members[0], e.members[i]);
+    int total = 0;
+    for (const std::vector<int>& comp : components(n, links)) {
+        std::vector<int> index(n, -1);
+        for (std::size_t i = 0; i < comp.size(); ++i) index[comp[i]] = static_cast<int>(i);
+        std::vector<WeightedHyperedge> local;
+        for (const WeightedHyperedge& e : all) {
+            if (index[e.members[0]] < 0) continue;
+            WeightedHyperedge l{{}, e.weight};
+            for (int v : e.members) l.members.push_back(index[v]);
+            local.push_back(std::move(l));
+        }
+        int greedy = 0;
+        const std::optional<int> exact = hypercover_component(
+            static_cast<int>(comp.size()), std::move(local), step_budget, budget, &greedy);
+        total += exact ? *exact : greedy;
+    }
+    return total;
+}
+
 }  // namespace hocbs
