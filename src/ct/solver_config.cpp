@@ -43,7 +43,6 @@ std::string SolverConfig::name() const {
     if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
     if (heuristic == Heuristic::kWDG && wdg_pair_node_limit != SolverConfig{}.wdg_pair_node_limit)
         out += "!pair-nodes=" + std::to_string(wdg_pair_node_limit);
-    if (heuristic == Heuristic::kWDG && cluster_heuristic) out += "!cluster";
     switch (unsafe) {
         case UnsafeSplit::kNone:
             break;
@@ -160,9 +159,6 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
                 return reject("the tag '!" + std::string(tag) +
                               "' needs a whole number of nodes from 1");
             config.wdg_pair_node_limit = n;
-        } else if (tag == "cluster") {
-            if (config.heuristic != Heuristic::kWDG) return needs("WDG");
-            config.cluster_heuristic = true;
         } else if (tag == "full-id") {
             if (!config.head_on) return needs("+h");
             config.head_on_identification = HeadOnIdentification::kFull;
@@ -183,7 +179,7 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
                 "unknown tag '!" + std::string(tag) +
                 "' (tags: !no-bp, !bp, !one-order, !earliest, !rect-late, !rect-cardinal, !gr, "
                 "!no-box, !count-conflicts, !headon-first, "
-                "!no-pseudo, !no-feasibility, !pair-nodes=N, !cluster, !full-id, !unsafe:...)");
+                "!no-pseudo, !no-feasibility, !pair-nodes=N, !full-id, !unsafe:...)");
         }
     }
     if (!config.box_rectangles && !config.generalised_rectangle)

@@ -94,11 +94,6 @@ struct SolverConfig {
     // edge weight (still admissible), and the pair is not searched again below that CT
     // node (the bound is inherited). Tag "!pair-nodes=N".
     int wdg_pair_node_limit = 32;
-    // WDG over clusters of three agents (Shen et al. 2023, "Beyond pairwise reasoning
-    // in MAPF"): for three pairwise dependent agents, the optimum of their three-agent
-    // sub-problem bounds the sum of their costs, a hyperedge of the weighted cover.
-    // Tag "!cluster" (WDG; an experiment).
-    bool cluster_heuristic = false;
 
     bool is_unsafe() const { return unsafe != UnsafeSplit::kNone; }
     // The canonical variant name ("ICBS", "WDG+hr", ...), with an "!unsafe:..." tag for

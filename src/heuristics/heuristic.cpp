@@ -2,8 +2,6 @@
 #include "heuristics/heuristic.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -141,65 +139,6 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
     return static_cast<int>(cost - c1 - c2);
 }
 
-int HeuristicCalculator::triple_weight(SearchContext& ctx, CTNode& node,
-                                       const std::vector<int>& agents,
-                                       const SearchContext::Signatures& signatures,
-                                       int shared) {
-    const Instance& inst = ctx.instance();
-    int costs = 0;
-    for (int a : agents) costs += path_cost(node.path(a), inst.goals[a]);
-    std::string key;
-    {
-        std::vector<int> head = agents;
-        head.push_back(-1);
-        head.push_back(shared);
-        for (int a : agents) head.push_back(static_cast<int>(signatures.own(a).size()));
-        key.append(reinterpret_cast<const char*>(head.data()), head.size() * sizeof(int));
-        for (int a : agents) key.append(signatures.own(a));
-    }
-    if (const auto it = triple_memo_.find(key); it != triple_memo_.end())
-        return it->second - costs;
-    std::vector<Constraint> constraints;
-    for (int which = 0; which < static_cast<int>(agents.size()); ++which) {
-        for (Constraint c : ctx.constraints_of(node, agents[which])) {
-            c.agent = which;
-            constraints.push_back(c);
-        }
-    }
-    ++triple_solves_;
-    Instance sub_instance;
-    sub_instance.grid = inst.grid;
-    for (int a : agents) {
-        sub_instance.starts.push_back(inst.starts[a]);
-        sub_instance.goals.push_back(inst.goals[a]);
-    }
-    SolverConfig sub = ctx.config();
-    sub.cluster_heuristic = false;
-    sub.unsafe = UnsafeSplit::kNone;
-    static const bool sub_wdg = std::getenv("HOCBS_CLUSTER_SUB_WDG") != nullptr;
-    static const int sub_nodes =
-        std::getenv("HOCBS_CLUSTER_NODES") ? std::atoi(std::getenv("HOCBS_CLUSTER_NODES")) : 64;
-    if (!sub_wdg) sub.heuristic = Heuristic::kNone;
-    Limits limits;
-    limits.node_limit = sub_nodes;
-    limits.budget = &ctx.budget();
-    limits.within_search = true;
-    limits.caches = &ctx.caches();
-    for (int a : agents) limits.root_paths.push_back(node.paths[static_cast<std::size_t>(a)]);
-    limits.check_kept_classes = ctx.limits().check_kept_classes;
-    limits.eager_generalised_rectangle = ctx.limits().eager_generalised_rectangle;
-    const DistanceTable distances = ctx.distances().select(agents);
-    const Result r = solve_pair_(sub_instance, sub, limits, constraints, &distances);
-    long long cost = r.status == SolveStatus::kOptimal ? r.soc : r.lower_bound;
-    if (r.status == SolveStatus::kInfeasible) cost = costs + 1;
-    cost = std::max<long long>(cost, costs);
-    if (r.status != SolveStatus::kTimeout && r.status != SolveStatus::kMemoryLimit) {
-        memo_bytes_ += key.size();
-        triple_memo_.emplace(std::move(key), static_cast<int>(cost));
-    }
-    return static_cast<int>(cost - costs);
-}
-
 int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
                                  std::vector<HeuristicEdge>* why) {
     const Heuristic kind = ctx.config().heuristic;
@@ -234,7 +173,6 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
     // emptied between nodes, never while this node holds references into it.
     if (memo_bytes_ > (std::size_t{64} << 20)) {
         memo_.clear();
-        triple_memo_.clear();
         shared_ids_.clear();
         memo_bytes_ = 0;
     }
@@ -318,51 +256,6 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
         const int w = pair_weight(ctx, node, a1, a2, *entries[i]);
         if (w > 0) edges.push_back({a1, a2, w});
         if (w > 0 && why) why->push_back({a1, a2, w, true, entries[i]->proof_tree});
-    }
-    if (ctx.config().cluster_heuristic && !why) {
-        // Triangles of the conflict graph: three agents pairwise in conflict.
-        const std::set<std::pair<int, int>>& linked = pairs;
-        std::vector<std::vector<int>> later(static_cast<std::size_t>(k));
-        for (const auto& [i, j] : pairs) later[static_cast<std::size_t>(i)].push_back(j);
-        std::vector<WeightedHyperedge> hyper;
-        static const int mode = std::getenv("HOCBS_CLUSTER_COMPONENTS") ? std::atoi(std::getenv("HOCBS_CLUSTER_COMPONENTS")) : 0;
-        if (mode == 0) {
-        for (const auto& [i, j] : pairs) {
-            for (int l : later[static_cast<std::size_t>(j)]) {
-                if (!linked.count({i, l})) continue;
-                const int w = triple_weight(ctx, node, {i, j, l}, signatures, node_shared);
-                if (w > 0) hyper.push_back({{i, j, l}, w});
-            }
-        }
-        } else {
-            // Connected components of the conflict graph of 3..mode agents.
-            std::vector<int> comp(static_cast<std::size_t>(k), -1);
-            std::vector<std::vector<int>> adj(static_cast<std::size_t>(k));
-            for (const auto& [i, j] : pairs) adj[i].push_back(j), adj[j].push_back(i);
-            for (int a = 0; a < k; ++a) {
-                if (comp[a] >= 0 || adj[a].empty()) continue;
-                std::vector<int> members{a};
-                comp[a] = a;
-                for (std::size_t q = 0; q < members.size(); ++q)
-                    for (int b : adj[members[q]])
-                        if (comp[b] < 0) comp[b] = a, members.push_back(b);
-                if (members.size() < 3 || static_cast<int>(members.size()) > mode) continue;
-                std::sort(members.begin(), members.end());
-                const int w = triple_weight(ctx, node, members, signatures, node_shared);
-                if (w > 0) hyper.push_back({members, w});
-            }
-        }
-        static const bool debug = std::getenv("HOCBS_CLUSTER_DEBUG") != nullptr;
-        if (debug) std::fprintf(stderr, "node: %zu pairs, %zu dependent, %zu hyper\n", pairs.size(), dependent.size(), hyper.size());
-        if (debug && !hyper.empty()) {
-            const int with = minimum_weighted_hypergraph_cover(k, edges, hyper);
-            const int without = minimum_weighted_vertex_cover(k, edges);
-            std::fprintf(stderr, "cluster: %zu triangles, h %d -> %d, solves %lld\n",
-                         hyper.size(), without, with, triple_solves_);
-        }
-        if (!hyper.empty())
-            return minimum_weighted_hypergraph_cover(k, edges, hyper, kWeightedCoverSteps,
-                                                     &ctx.budget());
     }
     return minimum_weighted_vertex_cover(k, edges, kWeightedCoverSteps, &ctx.budget());
 }

@@ -6,7 +6,6 @@
 // constraints, memoised).
 #pragma once
 
-#include <array>
 #include <string>
 #include <unordered_map>
 
@@ -52,19 +51,13 @@ class HeuristicCalculator {
         int proof_tree = -1;         // with proof logging: the tree proving pair_cost's bound
     };
     int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry);
-    // The three agents' optimum (or a bound on it) under their constraints at the node,
-    // less their costs (cluster reasoning); memoised as pairs are.
-    int triple_weight(SearchContext& ctx, CTNode& node, const std::vector<int>& agents,
-                      const SearchContext::Signatures& signatures, int shared);
     PairSolver solve_pair_;
     std::unordered_map<std::string, PairEntry> memo_;
-    std::unordered_map<std::string, int> triple_memo_;  // the cluster's optimum (or bound)
     // The length constraints of memo_'s keys, numbered (emptied with memo_).
     std::unordered_map<std::string, int> shared_ids_;
     std::size_t memo_bytes_ = 0;  // of memo_'s and shared_ids_'s keys
     long long pair_solves_ = 0;
     long long memo_hits_ = 0;
-    long long triple_solves_ = 0;
 };
 
 }  // namespace hocbs

@@ -34,19 +34,4 @@ int minimum_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges,
                                   long long step_budget = kWeightedCoverSteps,
                                   Budget* budget = nullptr);
 
-// A constraint on several vertices: the sum of their values is at least `weight`.
-struct WeightedHyperedge {
-    std::vector<int> members;  // distinct vertices, two or more
-    int weight;                // >= 1
-};
-
-// The same cover with hyperedges too (cluster reasoning): non-negative integer values
-// with x_u + x_v >= w on every edge and the members' sum >= w on every hyperedge, of
-// least total; exact per connected component, or (a component past `step_budget`
-// steps) the greedy bound of vertex-disjoint constraints, admissible.
-int minimum_weighted_hypergraph_cover(int n, const std::vector<WeightedEdge>& edges,
-                                      const std::vector<WeightedHyperedge>& hyperedges,
-                                      long long step_budget = kWeightedCoverSteps,
-                                      Budget* budget = nullptr);
-
 }  // namespace hocbs
