@@ -212,7 +212,7 @@ CTNode* HighLevel::make_child(CTNode& parent, const std::vector<Constraint>& con
     // break a new constraint are replanned.
     std::vector<char> affected(k, 0);
     for (const Constraint& c : constraints) {
-        if (c.kind == ConstraintKind::kLengthMax || c.kind == ConstraintKind::kPositive) {
+        if (c.kind == ConstraintKind::kLengthMax) {
             for (int a = 0; a < k; ++a) affected[a] = 1;
         } else {
             affected[c.agent] = 1;
@@ -361,7 +361,7 @@ bool HighLevel::adopt_bypass(CTNode& node, const CTNode& child) {
     // again under the node's constraints.
     std::vector<char> touched(ctx_.num_agents(), 0);
     for (const Constraint& c : child.constraints) {
-        if (c.kind == ConstraintKind::kLengthMax || c.kind == ConstraintKind::kPositive)
+        if (c.kind == ConstraintKind::kLengthMax)
             std::fill(touched.begin(), touched.end(), 1);
         else
             touched[c.agent] = 1;

@@ -2,8 +2,6 @@
 // every rule (all_split_rules).
 #include "cbs/split_rules.hpp"
 
-#include <cstdlib>
-
 #include "reasoning/corridor.hpp"
 #include "reasoning/head_on.hpp"
 #include "reasoning/rectangle.hpp"
@@ -20,17 +18,6 @@ const SplitRule& dropped_constraint_rule() {
         {},
         false,
         {{{K::kVertex, AgentSymbol::kAi, CellSymbol::kV, CellSymbol::kV, 0}}, {}}};
-    return rule;
-}
-
-const SplitRule& disjoint_vertex_rule() {
-    static const SplitRule rule{"disjoint_vertex",
-                                RuleConflict::kVertex,
-                                "disjoint splitting (Li et al. 2019)",
-                                {},
-                                true,
-                                {},
-                                false};
     return rule;
 }
 
@@ -53,8 +40,7 @@ const std::vector<const SplitRule*>& all_split_rules() {
         &head_on_vertex_without_additional_rule(),
         &semi_head_on_vertex_without_additional_rule(),
         &rectangle_unguarded_rule(),
-        &dropped_constraint_rule(),
-        &disjoint_vertex_rule()};
+        &dropped_constraint_rule()};
     return rules;
 }
 
@@ -79,23 +65,6 @@ Split make_split(SearchContext& ctx, CTNode& node, const Conflict& conflict) {
         const SplitRule& rule = dropped_constraint_rule();
         const SplitBinding b = bind(conflict, node.path(conflict.a1), node.path(conflict.a2));
         return {&rule, instantiate(rule, b), witness_of(rule, b)};
-    }
-    if (ctx.config().disjoint_splitting && conflict.type == ConflictType::kVertex) {
-        const SplitRule& rule = disjoint_vertex_rule();
-        const SplitBinding b = bind(conflict);
-        static const int pick = std::getenv("HOCBS_DS_PICK") ? std::atoi(std::getenv("HOCBS_DS_PICK")) : 0;
-        int a = b.ai;
-        if (pick == 1) a = b.aj;
-        if (pick == 2) {
-            // the agent whose MDD is wider at t (more ways to be elsewhere)
-            const Mdd& m1 = ctx.mdd(node, b.ai);
-            const Mdd& m2 = ctx.mdd(node, b.aj);
-            const auto w = [&](const Mdd& m) { return m.level(b.t).size(); };
-            a = w(m1) >= w(m2) ? b.ai : b.aj;
-        }
-        return {&rule,
-                {{Constraint::positive(a, b.v, b.t)}, {Constraint::vertex(a, b.v, b.t)}},
-                witness_of(rule, b)};
     }
     return split_cbs(conflict);
 }

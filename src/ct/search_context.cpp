@@ -143,7 +143,7 @@ SearchContext::Signatures SearchContext::constraint_signatures(
     std::vector<std::pair<int, std::array<int, 5>>> own, lengths;
     for (const CTNode* n = &node; n != nullptr; n = n->parent) {
         for (const Constraint& c : n->constraints) {
-            if (c.kind == ConstraintKind::kLengthMax || c.kind == ConstraintKind::kPositive) {
+            if (c.kind == ConstraintKind::kLengthMax) {
                 lengths.emplace_back(c.agent, signature_part(c));
             } else if (c.agent >= 0 && c.agent < k && wanted[c.agent]) {
                 own.emplace_back(c.agent, signature_part(c));
@@ -177,9 +177,7 @@ SearchContext::Signatures SearchContext::constraint_signatures(
 bool SearchContext::has_constraints(const CTNode& node, int agent) const {
     for (const CTNode* n = &node; n != nullptr; n = n->parent) {
         for (const Constraint& c : n->constraints) {
-            if (c.agent == agent || c.kind == ConstraintKind::kLengthMax ||
-                c.kind == ConstraintKind::kPositive)
-                return true;
+            if (c.agent == agent || c.kind == ConstraintKind::kLengthMax) return true;
         }
     }
     return false;

@@ -43,7 +43,6 @@ std::string SolverConfig::name() const {
     if (head_on && head_on_identification == HeadOnIdentification::kFull) out += "!full-id";
     if (heuristic == Heuristic::kWDG && wdg_pair_node_limit != SolverConfig{}.wdg_pair_node_limit)
         out += "!pair-nodes=" + std::to_string(wdg_pair_node_limit);
-    if (disjoint_splitting) out += "!ds";
     switch (unsafe) {
         case UnsafeSplit::kNone:
             break;
@@ -160,8 +159,6 @@ std::optional<SolverConfig> config_from_name(std::string_view name, std::string*
                 return reject("the tag '!" + std::string(tag) +
                               "' needs a whole number of nodes from 1");
             config.wdg_pair_node_limit = n;
-        } else if (tag == "ds") {
-            config.disjoint_splitting = true;
         } else if (tag == "full-id") {
             if (!config.head_on) return needs("+h");
             config.head_on_identification = HeadOnIdentification::kFull;

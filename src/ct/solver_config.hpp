@@ -94,10 +94,6 @@ struct SolverConfig {
     // edge weight (still admissible), and the pair is not searched again below that CT
     // node (the bound is inherited). Tag "!pair-nodes=N".
     int wdg_pair_node_limit = 32;
-    // Disjoint splitting (Li et al. 2019) of plain vertex conflicts: {a at v at t} |
-    // {a not at v at t}; a positive constraint keeps every other agent off v at t.
-    // Tag "!ds" (an experiment).
-    bool disjoint_splitting = false;
 
     bool is_unsafe() const { return unsafe != UnsafeSplit::kNone; }
     // The canonical variant name ("ICBS", "WDG+hr", ...), with an "!unsafe:..." tag for

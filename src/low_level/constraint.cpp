@@ -24,7 +24,6 @@ std::optional<Constraint> constraint_for(const Constraint& c, int agent) {
     if (c.agent == agent) return c;
     if (c.kind == ConstraintKind::kLengthMax)
         return Constraint::range(agent, c.cell, c.t, kForever);
-    if (c.kind == ConstraintKind::kPositive) return Constraint::vertex(agent, c.cell, c.t);
     return std::nullopt;
 }
 
