@@ -135,6 +135,10 @@ int HeuristicCalculator::pair_weight(SearchContext& ctx, CTNode& node, int a1, i
         entry.pair_cost = static_cast<int>(cost);
         entry.limited = r.status == SolveStatus::kNodeLimit;
         entry.proof_tree = r.proof_tree;
+        if (r.status == SolveStatus::kOptimal && r.plan.size() == 2) {
+            entry.witness = std::make_shared<const Plan>(r.plan);
+            memo_bytes_ += (r.plan[0].size() + r.plan[1].size()) * sizeof(Cell);
+        }
     }
     return static_cast<int>(cost - c1 - c2);
 }
@@ -169,8 +173,9 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
     for (const auto& [i, j] : pairs) in_pair[i] = in_pair[j] = 1;
     const SearchContext::Signatures signatures = ctx.constraint_signatures(node, in_pair);
     std::optional<SearchContext::Signatures> parent_signatures;
-    // Bounded by the bytes of its keys (about 64 MB; keys grow with the constraints):
-    // emptied between nodes, never while this node holds references into it.
+    // Bounded by the bytes of its keys and plans (about 64 MB; keys grow with the
+    // constraints): emptied between nodes, never while this node holds references
+    // into it.
     if (memo_bytes_ > (std::size_t{64} << 20)) {
         memo_.clear();
         shared_ids_.clear();
@@ -231,6 +236,17 @@ int HeuristicCalculator::compute(SearchContext& ctx, CTNode& node,
                 entry.pair_cost = it->second.pair_cost;
                 entry.limited = true;
                 entry.proof_tree = it->second.proof_tree;
+            } else if (it != memo_.end() && it->second.witness) {
+                // The parent's optimum with a plan that meets this node's constraints on
+                // the two agents too: a lower bound (more constraints) that is reached.
+                const Plan& w = *it->second.witness;
+                if (path_satisfies(w[0], ctx.table_for(node, p.first)) &&
+                    path_satisfies(w[1], ctx.table_for(node, p.second))) {
+                    entry.pair_cost = it->second.pair_cost;
+                    entry.proof_tree = it->second.proof_tree;
+                    entry.witness = it->second.witness;
+                    ++witness_reuses_;
+                }
             }
         }
         if (cardinal_pairs.count(p)) {

@@ -6,6 +6,7 @@
 // constraints, memoised).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <unordered_map>
 
@@ -41,6 +42,9 @@ class HeuristicCalculator {
 
     long long pair_solves() const { return pair_solves_; }
     long long pair_memo_hits() const { return memo_hits_; }
+    // Pairs whose optimum was taken from an ancestor's, its plan meeting the node's
+    // constraints too (no sub-search).
+    long long pair_witness_reuses() const { return witness_reuses_; }
 
   private:
     // What is known of a pair of agents under given constraints.
@@ -49,6 +53,10 @@ class HeuristicCalculator {
         int pair_cost = -1;          // optimal (or bounded) two-agent cost; -1: not solved
         bool limited = false;        // pair_cost is a bound from a sub-search cut short
         int proof_tree = -1;         // with proof logging: the tree proving pair_cost's bound
+        // An optimal two-agent plan of cost pair_cost (exact entries only): a node below,
+        // whose constraints on the two agents include these, has the same optimum if
+        // this plan meets its constraints too.
+        std::shared_ptr<const Plan> witness;
     };
     int pair_weight(SearchContext& ctx, CTNode& node, int a1, int a2, PairEntry& entry);
     PairSolver solve_pair_;
@@ -58,6 +66,7 @@ class HeuristicCalculator {
     std::size_t memo_bytes_ = 0;  // of memo_'s and shared_ids_'s keys
     long long pair_solves_ = 0;
     long long memo_hits_ = 0;
+    long long witness_reuses_ = 0;
 };
 
 }  // namespace hocbs

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 
 #include <rapidcheck.h>
@@ -253,9 +254,91 @@ TEST_CASE("heuristics: a WDG pair cut short at the parent is not searched again 
         const int at_child = h.compute(ctx, child);
         INFO((limited ? "pair-nodes=1" : "pair-nodes=32"));
         CHECK(at_child >= at_root);
-        CHECK(h.pair_solves() == (limited ? 1 : 2));
+        // Exact at the root: the parent's optimal pair plan meets the new constraint,
+        // so its optimum is taken without a search (the next test).
+        CHECK(h.pair_solves() == 1);
+        CHECK(h.pair_witness_reuses() == (limited ? 0 : 1));
         if (!limited) CHECK(at_child == 3);  // exact: the pair's optimum is 15 - 12
     }
+}
+
+// A pair's exact optimum at a node is reused below it when the node's optimal pair plan
+// meets the child's constraints on the two agents (adding constraints cannot lower the
+// optimum, and that plan reaches it); otherwise the pair is searched again. Either way
+// the child's h is what a calculator without the parent's memo computes.
+TEST_CASE(
+    "heuristics: a WDG pair optimum reused from the parent equals a fresh search (property)") {
+    const SolverConfig config = *config_from_name("WDG!pair-nodes=100000");
+    rc::prop("h(child) with the parent's memo == h(child) fresh", [&] {
+        // An open 4x4 grid (crowded enough for conflicts at the root) with 3 or 4 agents.
+        std::vector<Cell> cells(16);
+        std::iota(cells.begin(), cells.end(), 0);
+        const int k = *rc::gen::inRange(3, 5);
+        const std::vector<Cell> starts = test::draw_distinct(cells, k);
+        const std::vector<Cell> goals = test::draw_distinct(cells, k);
+        std::vector<std::pair<Point, Point>> agents;
+        for (int i = 0; i < k; ++i)
+            agents.push_back({{starts[i] % 4, starts[i] / 4}, {goals[i] % 4, goals[i] / 4}});
+        const struct {
+            Instance instance;
+        } t{test::make_instance({"....", "....", "....", "...."}, agents)};
+        // (Without a solution, pair searches end at the node limit, and a bound found
+        // at the parent is kept below it instead of a fresh one: another test.)
+        RC_PRE(mapfv::solve_optimal(to_mapfv(t.instance)).status == mapfv::OracleStatus::optimal);
+        const DistanceTable distances(t.instance);
+        Limits limits;
+        Stats stats;
+        SearchContext ctx(t.instance, distances, config, limits, stats);
+        std::unique_ptr<CTNode> root = ctx.make_root({});
+        RC_PRE(root != nullptr);
+        HeuristicCalculator h(&solve_constrained);
+        classify_conflicts(ctx, *root);
+        h.compute(ctx, *root);
+        RC_PRE(!root->conflicts.empty());
+        // Children as a split makes them: one constraint on an agent in conflict, on
+        // its path (mostly) or next to it, that agent replanned if its path breaks it.
+        // Several per root, each against a calculator without the root's memo.
+        bool reused = false, searched = false;
+        for (int child_no = 0; child_no < 10; ++child_no) {
+            const Conflict& conflict = *rc::gen::elementOf(root->conflicts);
+            const int a = *rc::gen::element(conflict.a1, conflict.a2);
+            const Path& path = root->path(a);
+            const int when = *rc::gen::inRange(1, static_cast<int>(path.size()) + 2);
+            Cell where = cell_at(path, when);
+            if (*rc::gen::inRange(0, 3) == 0) {
+                const auto next = t.instance.grid.neighbours(where);
+                where = *rc::gen::elementOf(std::vector<Cell>(next.begin(), next.end()));
+            }
+            auto child = std::make_unique<CTNode>();
+            child->parent = root.get();
+            child->depth = 1;
+            child->constraints = {Constraint::vertex(a, where, when)};
+            child->paths = root->paths;
+            child->mdds.assign(root->paths.size(), nullptr);
+            child->g = root->g;
+            std::vector<int> replanned;
+            if (!path_satisfies(path, ctx.table_for(*child, a))) {
+                const int old_cost = path_cost(path, t.instance.goals[a]);
+                std::optional<Path> fresh = ctx.plan(*child, a, {}, old_cost);
+                if (!fresh) continue;
+                child->g += path_cost(*fresh, t.instance.goals[a]) - old_cost;
+                child->paths[a] = std::make_shared<const Path>(std::move(*fresh));
+                replanned.push_back(a);
+            }
+            ctx.update_conflicts(*child, root->conflicts, replanned);
+            classify_conflicts(ctx, *child);
+            const long long solves = h.pair_solves();
+            const long long reuses = h.pair_witness_reuses();
+            const int with_memo = h.compute(ctx, *child);
+            HeuristicCalculator fresh(&solve_constrained);
+            const int without = fresh.compute(ctx, *child);
+            RC_ASSERT(with_memo == without);
+            reused = reused || h.pair_witness_reuses() > reuses;
+            searched = searched || h.pair_solves() > solves;
+        }
+        RC_CLASSIFY(reused, "an optimum reused");
+        RC_CLASSIFY(searched, "a pair searched again");
+    });
 }
 
 // Limits::root_paths (WDG's pair searches start from the CT node's two paths): the
