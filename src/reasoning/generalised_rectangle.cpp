@@ -66,7 +66,7 @@ std::vector<char> GrFrame::reach(const std::vector<char>& entry) const {
     for (std::size_t k : order) {
         if (entry[k]) from[k] = 1;
         if (from[k])
-            for (std::size_t i = succ_begin[k]; i < succ_begin[k + 1]; ++i) from[succ[i]] = 1;
+            for (std::size_t j : successors(k)) from[j] = 1;
     }
     return from;
 }
@@ -90,11 +90,6 @@ std::vector<char> gr_ends_apart(const GrFrame& frame, const std::vector<char>& e
     const std::span<const int> tau = frame.tau;
     const std::vector<std::size_t>& order = frame.order;
     const int tmin = frame.tmin, tmax = frame.tmax;
-    // In-step successors within the area.
-    auto successors = [&](std::size_t k, auto&& f) {
-        for (std::size_t i = frame.succ_begin[k]; i < frame.succ_begin[k + 1]; ++i)
-            f(frame.succ[i]);
-    };
     // The cells the paths can use: reachable in step from an entry; for the other
     // agent, also reaching one of its barrier cells.
     std::vector<char> use_o = reach_o;
@@ -103,7 +98,8 @@ std::vector<char> gr_ends_apart(const GrFrame& frame, const std::vector<char>& e
         for (auto it = order.rbegin(); it != order.rend(); ++it) {
             const std::size_t k = *it;
             if (barrier_o[k]) to[k] = 1;
-            if (!to[k]) successors(k, [&](std::size_t j) { to[k] = to[k] || to[j]; });
+            if (!to[k])
+                for (std::size_t j : frame.successors(k)) to[k] = to[k] || to[j];
         }
         for (std::size_t k = 0; k < n; ++k) use_o[k] = use_o[k] && to[k];
     }
@@ -150,9 +146,8 @@ std::vector<char> gr_ends_apart(const GrFrame& frame, const std::vector<char>& e
         } else {
             const std::size_t k = (*level_list(other, t))[static_cast<std::size_t>(s - 2)];
             if (other && barrier_o[k]) out.push_back(kAfter);
-            successors(k, [&](std::size_t j) {
+            for (std::size_t j : frame.successors(k))
                 if (u[j]) out.push_back(2 + p[j]);
-            });
         }
     };
     std::vector<char> cur(4, 0), next;

@@ -92,6 +92,10 @@ struct GrFrame {
     int tmin = 0, tmax = 0;
     GrFrame(const Grid& grid, std::span<const Cell> area, std::span<const int> tau,
             std::span<const int> index);
+    // The in-step successors of area cell k.
+    std::span<const std::size_t> successors(std::size_t k) const {
+        return {succ.data() + succ_begin[k], succ_begin[k + 1] - succ_begin[k]};
+    }
     // The area cells an in-step path from `entry` can reach.
     std::vector<char> reach(const std::vector<char>& entry) const;
 };

@@ -279,16 +279,14 @@ TEST_CASE(
         std::vector<std::pair<Point, Point>> agents;
         for (int i = 0; i < k; ++i)
             agents.push_back({{starts[i] % 4, starts[i] / 4}, {goals[i] % 4, goals[i] / 4}});
-        const struct {
-            Instance instance;
-        } t{test::make_instance({"....", "....", "....", "...."}, agents)};
+        const Instance inst = test::make_instance({"....", "....", "....", "...."}, agents);
         // (Without a solution, pair searches end at the node limit, and a bound found
         // at the parent is kept below it instead of a fresh one: another test.)
-        RC_PRE(mapfv::solve_optimal(to_mapfv(t.instance)).status == mapfv::OracleStatus::optimal);
-        const DistanceTable distances(t.instance);
+        RC_PRE(mapfv::solve_optimal(to_mapfv(inst)).status == mapfv::OracleStatus::optimal);
+        const DistanceTable distances(inst);
         Limits limits;
         Stats stats;
-        SearchContext ctx(t.instance, distances, config, limits, stats);
+        SearchContext ctx(inst, distances, config, limits, stats);
         std::unique_ptr<CTNode> root = ctx.make_root({});
         RC_PRE(root != nullptr);
         HeuristicCalculator h(&solve_constrained);
@@ -306,7 +304,7 @@ TEST_CASE(
             const int when = *rc::gen::inRange(1, static_cast<int>(path.size()) + 2);
             Cell where = cell_at(path, when);
             if (*rc::gen::inRange(0, 3) == 0) {
-                const auto next = t.instance.grid.neighbours(where);
+                const auto next = inst.grid.neighbours(where);
                 where = *rc::gen::elementOf(std::vector<Cell>(next.begin(), next.end()));
             }
             auto child = std::make_unique<CTNode>();
@@ -318,10 +316,10 @@ TEST_CASE(
             child->g = root->g;
             std::vector<int> replanned;
             if (!path_satisfies(path, ctx.table_for(*child, a))) {
-                const int old_cost = path_cost(path, t.instance.goals[a]);
+                const int old_cost = path_cost(path, inst.goals[a]);
                 std::optional<Path> fresh = ctx.plan(*child, a, {}, old_cost);
                 if (!fresh) continue;
-                child->g += path_cost(*fresh, t.instance.goals[a]) - old_cost;
+                child->g += path_cost(*fresh, inst.goals[a]) - old_cost;
                 child->paths[a] = std::make_shared<const Path>(std::move(*fresh));
                 replanned.push_back(a);
             }
